@@ -1,5 +1,28 @@
 //! Small numerical tools shared by the models.
 
+/// Where `x` falls in `grid` (strictly increasing): index of the left node and the weight
+/// of the right one, with `x` clamped to the grid's ends (a NaN gives the first node).
+pub fn bracket(grid: &[f64], x: f64) -> (usize, f64) {
+    let n = grid.len();
+    if n < 2 || x <= grid[0] || x.is_nan() {
+        return (0, 0.0);
+    }
+    if x >= grid[n - 1] {
+        return (n - 2, 1.0);
+    }
+    let right = grid.partition_point(|&g| g <= x);
+    let i = right - 1;
+    (i, (x - grid[i]) / (grid[i + 1] - grid[i]))
+}
+
+/// Piecewise-linear interpolation of `values` over `grid` at `x`, the end values held
+/// beyond the ends. `grid` and `values` have the same, non-zero length.
+pub fn interpolate(grid: &[f64], values: &[f64], x: f64) -> f64 {
+    let (i, w) = bracket(grid, x);
+    let right = (i + 1).min(values.len() - 1);
+    values[i] * (1.0 - w) + values[right] * w
+}
+
 /// Iteration cap of the root searches.
 pub const MAX_ROOT_ITERATIONS: usize = 200;
 

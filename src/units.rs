@@ -123,6 +123,7 @@ const KINDS: &[(Dimension, &str, &str)] = &[
     (A, "an angle", "60 deg"),
     (Dimension::new(2, 0, 0, 0), "an area", "700 in^2"),
     (Dimension::new(1, 0, -1, 0), "a velocity", "6440 ft/s"),
+    (Dimension::new(0, 0, -1, 1), "an angular rate", "2 deg/s"),
     (
         Dimension::new(1, 0, -2, 0),
         "an acceleration",
@@ -418,6 +419,7 @@ kinds! {
     Angle = A;
     Area = Dimension::new(2, 0, 0, 0);
     Velocity = Dimension::new(1, 0, -1, 0);
+    AngularRate = Dimension::new(0, 0, -1, 1);
     Acceleration = Dimension::new(1, 0, -2, 0);
     MassFlowRate = Dimension::new(0, 1, -1, 0);
     Density = Dimension::new(-3, 1, 0, 0);

@@ -5,6 +5,8 @@
 //! and never overshoots them. Outside the table the end values are held (no extrapolation);
 //! the run records a warning when the flight leaves the table's range.
 
+use crate::numeric::bracket;
+
 /// A coefficient tabulated against Mach number, optionally also against incidence.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CoefficientTable {
@@ -15,21 +17,6 @@ pub struct CoefficientTable {
     /// Row-major values: `values[i * alpha.len().max(1) + j]` at `mach[i]`, `alpha[j]`.
     pub values: Vec<f64>,
     pub source: String,
-}
-
-/// Where `x` falls in `grid`: index of the left node and the weight of the right one, with
-/// `x` clamped to the grid's ends.
-fn bracket(grid: &[f64], x: f64) -> (usize, f64) {
-    let n = grid.len();
-    if n < 2 || x <= grid[0] || x.is_nan() {
-        return (0, 0.0);
-    }
-    if x >= grid[n - 1] {
-        return (n - 2, 1.0);
-    }
-    let right = grid.partition_point(|&g| g <= x);
-    let i = right - 1;
-    (i, (x - grid[i]) / (grid[i + 1] - grid[i]))
 }
 
 impl CoefficientTable {

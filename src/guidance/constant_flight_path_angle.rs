@@ -28,7 +28,7 @@ pub fn initial_mode(
     if hold.incidence(flight, aero).abs() <= alpha_max_rad {
         (hold, None)
     } else {
-        let limited = limit(alpha_max_rad).resolve(flight, aero);
+        let limited = super::alpha_max_on_side_of(hold, alpha_max_rad, flight, aero);
         (limited, Some(EVENTS[0]))
     }
 }

@@ -20,6 +20,8 @@ pub struct Flight {
     pub flight_path_angle_rad: f64,
     /// Turn rate of the local horizontal, V cos(theta) / (R + y), rad/s (0 on a flat Earth).
     pub horizon_turn_rate_rad_s: f64,
+    /// The angle the phase's schedule gives now (incidence or attitude), rad; 0 without one.
+    pub scheduled_angle_rad: f64,
 }
 
 impl Flight {
@@ -28,9 +30,15 @@ impl Flight {
     /// L = m (g cos(theta) - V (V cos(theta)/(R + y))); on a flat Earth L = W cos(theta),
     /// the thesis's L'' (Section II).
     pub fn lift_to_hold_path_n(&self) -> f64 {
+        self.lift_for_turn_rate_n(0.0)
+    }
+
+    /// The lift that makes dtheta/dt = `rate_rad_s`, N: from the same normal equation,
+    /// L = m (V (dtheta/dt - V cos(theta)/(R + y)) + g cos(theta)).
+    pub fn lift_for_turn_rate_n(&self, rate_rad_s: f64) -> f64 {
         self.mass_kg
-            * (self.gravity_m_s2 * self.flight_path_angle_rad.cos()
-                - self.velocity_m_s * self.horizon_turn_rate_rad_s)
+            * (self.velocity_m_s * (rate_rad_s - self.horizon_turn_rate_rad_s)
+                + self.gravity_m_s2 * self.flight_path_angle_rad.cos())
     }
 
     /// The incidence giving lift `lift_n`, rad; [`UNREACHABLE_INCIDENCE_RAD`] (with the sign

@@ -12,10 +12,16 @@
 //!   alpha_max when holding needs more.
 //! - `max_lift_drag` ([`max_lift_drag`]): the incidence of maximum L/D, or alpha_max, or the
 //!   incidence of the load-factor limit, whichever is smallest.
+//! - `incidence_schedule`, `pitch_program` ([`schedule`]): an angle read from a table; one
+//!   mode each, continuous (piecewise linear), the table's nodes are leg boundaries.
+//! - a phase's `pitch_over` ([`pitch_over`]): a finite turn at the phase's start, at a rate
+//!   or a load factor, before the phase's own law.
 
 pub mod constant_flight_path_angle;
 mod flight;
 pub mod max_lift_drag;
+pub mod pitch_over;
+pub mod schedule;
 
 pub use flight::Flight;
 
@@ -37,8 +43,15 @@ pub enum Mode {
     HoldFlightPath,
     /// Incidence of maximum L/D at the current Mach number: sqrt(C_D0 / k') (Section V).
     MaxLiftDrag,
-    /// Incidence for which L = n m g0.
+    /// Incidence for which L = n m g0 (n signed: negative lift turns the path down).
     LoadLimited { load_factor: f64 },
+    /// Incidence solved so that dtheta/dt = `rate_rad_s` (signed): a finite pitch-over.
+    TurnAtRate { rate_rad_s: f64 },
+    /// The wing at the incidence the phase's schedule gives ([`Flight::scheduled_angle_rad`]).
+    Scheduled,
+    /// The body at the attitude the phase's pitch program gives: angle of attack =
+    /// attitude - theta, thrust along the body axis.
+    Attitude,
 }
 
 impl Mode {
@@ -57,6 +70,21 @@ impl Mode {
             Mode::LoadLimited { load_factor } => {
                 flight.incidence_for_lift(aero, load_factor * flight.mass_kg * flight.g0_m_s2)
             }
+            Mode::TurnAtRate { rate_rad_s } => {
+                flight.incidence_for_lift(aero, flight.lift_for_turn_rate_n(rate_rad_s))
+            }
+            Mode::Scheduled => flight.scheduled_angle_rad,
+            Mode::Attitude => flight.scheduled_angle_rad - flight.flight_path_angle_rad,
+        }
+    }
+
+    /// The turn rate this mode holds exactly, rad/s, if it holds one: its lift is then the
+    /// one that gives that rate ([`Flight::lift_for_turn_rate_n`]), not the coefficients'.
+    pub fn held_turn_rate(&self) -> Option<f64> {
+        match *self {
+            Mode::HoldFlightPath => Some(0.0),
+            Mode::TurnAtRate { rate_rad_s } => Some(rate_rad_s),
+            _ => None,
         }
     }
 
@@ -68,6 +96,9 @@ impl Mode {
             Mode::HoldFlightPath => "holding the flight path",
             Mode::MaxLiftDrag => "maximum L/D",
             Mode::LoadLimited { .. } => "load-factor limited",
+            Mode::TurnAtRate { .. } => "pitching over",
+            Mode::Scheduled => "scheduled incidence",
+            Mode::Attitude => "pitch program",
         }
     }
 }
@@ -109,26 +140,47 @@ pub struct Switch {
     pub event: &'static str,
 }
 
-/// The mode a switch enters: fixed, or the wing at alpha_max on the side the current mode's
-/// incidence is on (known only at the switch).
+/// The mode a switch enters: fixed, the wing at alpha_max on the side the current mode's
+/// incidence is on (known only at the switch), or the phase's own law after a pitch-over.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ToMode {
     Mode(Mode),
     AlphaMaxOnSideOf { from: Mode, alpha_max_rad: f64 },
+    PhaseLaw,
 }
 
 impl ToMode {
-    /// The mode entered at `flight`.
-    pub fn resolve(&self, flight: &Flight, aero: &Aerodynamics) -> Mode {
+    /// The mode entered at `flight` in a phase flown under `law`, and the event of a limited
+    /// start of that law (see [`initial_mode`]).
+    pub fn resolve(
+        &self,
+        law: &GuidanceLaw,
+        flight: &Flight,
+        aero: &Aerodynamics,
+    ) -> (Mode, Option<&'static str>) {
         match *self {
-            ToMode::Mode(m) => m,
+            ToMode::Mode(m) => (m, None),
             ToMode::AlphaMaxOnSideOf {
                 from,
                 alpha_max_rad,
-            } => Mode::Fixed {
-                alpha_rad: alpha_max_rad.copysign(from.incidence(flight, aero)),
-            },
+            } => (
+                alpha_max_on_side_of(from, alpha_max_rad, flight, aero),
+                None,
+            ),
+            ToMode::PhaseLaw => initial_mode(law, flight, aero),
         }
+    }
+}
+
+/// The wing at +/-`alpha_max_rad`, on the side of the incidence `from` commands at `flight`.
+pub fn alpha_max_on_side_of(
+    from: Mode,
+    alpha_max_rad: f64,
+    flight: &Flight,
+    aero: &Aerodynamics,
+) -> Mode {
+    Mode::Fixed {
+        alpha_rad: alpha_max_rad.copysign(from.incidence(flight, aero)),
     }
 }
 
@@ -140,6 +192,8 @@ pub fn initial_mode(
     aero: &Aerodynamics,
 ) -> (Mode, Option<&'static str>) {
     match *law {
+        GuidanceLaw::IncidenceSchedule(_) => (Mode::Scheduled, None),
+        GuidanceLaw::PitchProgram(_) => (Mode::Attitude, None),
         GuidanceLaw::Vertical => (Mode::Vertical, None),
         GuidanceLaw::Ballistic => (Mode::Fixed { alpha_rad: 0.0 }, None),
         GuidanceLaw::ConstantIncidence { alpha_rad } => (Mode::Fixed { alpha_rad }, None),
@@ -156,9 +210,11 @@ pub fn initial_mode(
 /// The switches `law` watches while in `mode`.
 pub fn switches(law: &GuidanceLaw, mode: Mode) -> Vec<Switch> {
     match *law {
-        GuidanceLaw::Vertical | GuidanceLaw::Ballistic | GuidanceLaw::ConstantIncidence { .. } => {
-            vec![]
-        }
+        GuidanceLaw::Vertical
+        | GuidanceLaw::Ballistic
+        | GuidanceLaw::ConstantIncidence { .. }
+        | GuidanceLaw::IncidenceSchedule(_)
+        | GuidanceLaw::PitchProgram(_) => vec![],
         GuidanceLaw::ConstantFlightPathAngle {
             theta_rad,
             alpha_max_rad,

@@ -25,6 +25,9 @@ pub const ALPHA_RECOVERED: &str = "alpha_recovered";
 pub const LOAD_LIMITED: &str = "load_limited";
 pub const LOAD_RECOVERED: &str = "load_recovered";
 
+/// A phase's finite pitch-over reaches its angle; the phase's own law takes over.
+pub const PITCH_OVER_END: &str = "pitch_over_end";
+
 /// A non-vertical phase's flight path passes the vertical: the vehicle loops (constant
 /// incidence entered too fast for its altitude: Lanchester's phugoid).
 pub const LOOPED: &str = "looped";
@@ -95,7 +98,12 @@ pub fn possible_event_names(phases: &[Phase], program: Option<&ThrustProgram>) -
             .iter()
             .map(EndCondition::name)
             .filter(|&n| n != IMPACT);
-        for name in ends.chain(guidance_events(&p.guidance).iter().copied()) {
+        let pitch_over: &[&str] = match p.pitch_over {
+            Some(_) => &[PITCH_OVER_END, LIFT_LIMITED, LIFT_RECOVERED],
+            None => &[],
+        };
+        let events = guidance_events(&p.guidance).iter().chain(pitch_over);
+        for name in ends.chain(events.copied()) {
             let owners = bare.entry(name.to_string()).or_default();
             let owner = format!("phase {}", p.name);
             if !owners.contains(&owner) {

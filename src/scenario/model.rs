@@ -86,7 +86,7 @@ pub struct InitialState {
 /// How the vehicle is steered in a phase: the checked form of a phase's `guidance:`. The
 /// laws themselves (what incidence each commands, when it changes mode) are in
 /// [`crate::guidance`].
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum GuidanceLaw {
     /// theta = +/-90 deg held exactly; V is the signed speed along the vertical.
     Vertical,
@@ -103,6 +103,12 @@ pub enum GuidanceLaw {
         alpha_max_rad: f64,
         max_load_factor: Option<f64>,
     },
+    /// Wing incidence read from a schedule (rad) against the time in the phase or the Mach
+    /// number; body at zero angle of attack, thrust along the path.
+    IncidenceSchedule(Schedule),
+    /// Attitude (the thrust direction above the local horizontal, rad) read from a schedule:
+    /// the thrust leaves the flight path and the angle of attack is attitude - theta.
+    PitchProgram(Schedule),
 }
 
 impl GuidanceLaw {
@@ -114,12 +120,71 @@ impl GuidanceLaw {
             GuidanceLaw::ConstantIncidence { .. } => "constant_incidence",
             GuidanceLaw::ConstantFlightPathAngle { .. } => "constant_flight_path_angle",
             GuidanceLaw::MaxLiftDrag { .. } => "max_lift_drag",
+            GuidanceLaw::IncidenceSchedule(_) => "incidence_schedule",
+            GuidanceLaw::PitchProgram(_) => "pitch_program",
         }
     }
 
     pub fn is_vertical(&self) -> bool {
         matches!(self, GuidanceLaw::Vertical)
     }
+
+    /// The schedule the law reads, if it reads one.
+    pub fn schedule(&self) -> Option<&Schedule> {
+        match self {
+            GuidanceLaw::IncidenceSchedule(s) | GuidanceLaw::PitchProgram(s) => Some(s),
+            _ => None,
+        }
+    }
+}
+
+/// What a [`Schedule`] is tabulated against.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ScheduleAxis {
+    /// Time since the phase began, s.
+    Elapsed,
+    /// Flight Mach number.
+    Mach,
+}
+
+/// An angle tabulated against time in the phase or Mach number: piecewise linear between
+/// the points (continuous, so no mode switch is needed inside a phase; the nodes are leg
+/// boundaries so that no step straddles a kink), the end values held beyond the ends.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Schedule {
+    pub axis: ScheduleAxis,
+    /// Strictly increasing abscissae (s or Mach).
+    pub at: Vec<f64>,
+    /// The angle at each abscissa, rad.
+    pub angle_rad: Vec<f64>,
+}
+
+impl Schedule {
+    /// The scheduled angle at abscissa `x`, rad.
+    pub fn angle_at(&self, x: f64) -> f64 {
+        crate::numeric::interpolate(&self.at, &self.angle_rad, x)
+    }
+}
+
+/// A finite pitch-over at a phase's start (the what-if of assumption 1): the path is turned
+/// by wing lift from its entry angle to `to_rad`, then the phase's law takes over.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PitchOver {
+    /// The flight-path angle at which the turn ends, rad.
+    pub to_rad: f64,
+    pub how: TurnRate,
+    /// The wing's largest incidence, rad (assumption 4): a turn that needs more is flown at
+    /// alpha_max, slower.
+    pub alpha_max_rad: f64,
+}
+
+/// How fast a [`PitchOver`] turns.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TurnRate {
+    /// |dtheta/dt|, rad/s.
+    Rate(f64),
+    /// The lift as a multiple of the surface weight, |L| = n m g0.
+    LoadFactor(f64),
 }
 
 /// A staging event at a phase's start (checked: the stack holds more than it drops).
@@ -140,6 +205,8 @@ pub struct Phase {
     /// Flight-path angle set at the phase's start, rad: an instantaneous turn without loss of
     /// speed (Section II, assumption 1).
     pub turn_to_rad: Option<f64>,
+    /// A finite turn at the phase's start instead of `turn_to`'s instantaneous one.
+    pub pitch_over: Option<PitchOver>,
     /// Staging at the phase's start.
     pub stage: Option<Stage>,
     /// The phase ends at the first of these.

@@ -8,8 +8,8 @@ use crate::atmosphere::AtmosphereModel;
 use crate::audit::ModelQuantity;
 use crate::earth::{EarthShape, GravityModel};
 use crate::units::{
-    Acceleration, Angle, Area, Force, GravitationalParameter, Length, Mass, MassFlowRate, Pressure,
-    Quantity, Time, Velocity,
+    Acceleration, Angle, AngularRate, Area, Force, GravitationalParameter, Length, Mass,
+    MassFlowRate, Pressure, Quantity, Time, Velocity,
 };
 use schemars::JsonSchema;
 use serde::Deserialize;
@@ -432,6 +432,10 @@ pub struct PhaseFile {
     /// (thesis Section II, assumption 1: no energy loss in the turn).
     #[schemars(with = "Option<Quantity<Angle>>")]
     pub turn_to: Option<Spanned<Quantity<Angle>>>,
+    /// A finite turn by wing lift at the phase's start, instead of `turn_to`'s instantaneous
+    /// one: what assumption 1 costs.
+    #[schemars(with = "Option<PitchOverFile>")]
+    pub pitch_over: Option<Spanned<PitchOverFile>>,
     /// Staging at the phase's start: drop mass, and/or switch to another vehicle and thrust
     /// program (a later stage, or a delayed ignition after a coast).
     #[schemars(with = "Option<StageFile>")]
@@ -480,6 +484,49 @@ pub enum GuidanceFile {
     /// Glide with the wing at the incidence of maximum L/D for the current Mach number,
     /// limited by alpha_max and, if given, by a load factor.
     MaxLiftDrag(MaxLiftDragFile),
+    /// Wing incidence read from a table against the time in the phase (`elapsed`) or the Mach
+    /// number (`mach`), linear between points and held beyond the ends; thrust along the path.
+    IncidenceSchedule(IncidenceScheduleFile),
+    /// Attitude (thrust direction above the local horizontal) read from a table against the
+    /// time in the phase: the thrust leaves the flight path, the angle of attack is
+    /// attitude - theta, and lift and drag are the vehicle's at that angle.
+    PitchProgram(PitchProgramFile),
+}
+
+/// A wing-incidence schedule: `incidence` at each `elapsed` time or at each `mach` number
+/// (exactly one of the two).
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct IncidenceScheduleFile {
+    /// Times since the phase began, strictly increasing.
+    pub elapsed: Option<Vec<Quantity<Time>>>,
+    /// Mach numbers, strictly increasing.
+    pub mach: Option<Vec<f64>>,
+    /// The wing incidence at each point, within +/- the wing's alpha_max.
+    pub incidence: Vec<Quantity<Angle>>,
+}
+
+/// A pitch program: the `attitude` at each `elapsed` time since the phase began.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PitchProgramFile {
+    /// Times since the phase began, strictly increasing.
+    pub elapsed: Vec<Quantity<Time>>,
+    /// The thrust direction above the local horizontal at each time (90 deg: straight up).
+    pub attitude: Vec<Quantity<Angle>>,
+}
+
+/// A finite pitch-over at a phase's start: the path turned by wing lift to `to`, at a
+/// given `rate` or `load_factor` (exactly one), then the phase's guidance takes over.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PitchOverFile {
+    /// The flight-path angle at which the turn ends.
+    pub to: Quantity<Angle>,
+    /// The turn rate |dtheta/dt|, e.g. `2 deg/s`.
+    pub rate: Option<Quantity<AngularRate>>,
+    /// The lift over the surface weight during the turn, L / (m g0), e.g. `2`.
+    pub load_factor: Option<f64>,
 }
 
 /// Options of the maximum-L/D glide.

@@ -8,8 +8,11 @@
 //! Mass:             dm/dt = -mdot of the burning segment;  impulse: dI/dt = F.
 //! Thrust acts along the flight path (zero angle of attack, Section II assumption 3);
 //! D = C_D q S_ref, L = C_L q S_ref, q = rho V^2/2 (Section VII), with C_D and C_L at the
-//! wing incidence the guidance mode commands. While a mode holds the flight path, the lift
-//! is exactly the one that makes dtheta/dt = 0 and dtheta/dt is set to 0.
+//! wing incidence the guidance mode commands. While a mode holds the flight path (or a
+//! turn rate), the lift is exactly the one that makes dtheta/dt = 0 (that rate) and
+//! dtheta/dt is set to it. Under a pitch program the thrust acts along the body, at the angle
+//! of attack alpha to the path: F cos(alpha) along it and F sin(alpha) normal to it
+//! ([`crate::guidance::schedule`]).
 //!
 //! In a vertical phase theta is held at +/-90 deg and V is the signed speed along the
 //! vertical: dV/dt = (F - D sign V)/m - g, dtheta/dt = 0, dx/dt = 0, dy/dt = V.
@@ -19,6 +22,7 @@ use crate::atmosphere::{Ambient, AtmosphereModel};
 use crate::earth::Earth;
 use crate::guidance::{Flight, Mode};
 use crate::propulsion::Segment;
+use crate::scenario::Schedule;
 use nalgebra::SVector;
 
 /// The integrated state, scaled so that one absolute tolerance suits every component:
@@ -88,8 +92,17 @@ pub struct Forces {
     pub lift_n: f64,
     pub gravity_m_s2: f64,
     pub burn_rate_kg_s: f64,
-    /// Wing incidence commanded, rad.
+    /// Wing incidence commanded, rad (under a pitch program: the angle of attack).
     pub wing_incidence_rad: f64,
+    /// Angle from the flight path to the thrust, rad (0 but under a pitch program).
+    pub thrust_angle_rad: f64,
+}
+
+/// The schedule a phase's law reads, and when that phase began (its time axis), s.
+#[derive(Debug, Clone, Copy)]
+pub struct PhaseSchedule<'a> {
+    pub schedule: &'a Schedule,
+    pub phase_start_s: f64,
 }
 
 /// The right-hand side for one leg: a fixed guidance mode and a fixed burning segment (or
@@ -100,11 +113,12 @@ pub struct Dynamics<'a> {
     pub mode: Mode,
     pub segment: Option<&'a Segment>,
     pub scaling: Scaling,
+    pub schedule: Option<PhaseSchedule<'a>>,
 }
 
 impl Dynamics<'_> {
-    /// The flight condition guidance reads at state `s`, with the ambient air.
-    pub fn flight(&self, s: &State) -> (Flight, Ambient) {
+    /// The flight condition guidance reads at time `t`, state `s`, with the ambient air.
+    pub fn flight(&self, t: f64, s: &State) -> (Flight, Ambient) {
         let env = &self.environment;
         let ambient = env.atmosphere.ambient(s.altitude_m);
         let speed = s.velocity_m_s.abs();
@@ -122,14 +136,17 @@ impl Dynamics<'_> {
             horizon_turn_rate_rad_s: env
                 .earth
                 .horizon_turn_rate(s.altitude_m, speed * theta.cos()),
+            scheduled_angle_rad: self.schedule.map_or(0.0, |p| {
+                crate::guidance::schedule::angle(p.schedule, t - p.phase_start_s, mach)
+            }),
         };
         (flight, ambient)
     }
 
-    /// Thrust, aerodynamic forces and gravity at state `s`.
-    pub fn forces(&self, s: &State) -> Forces {
+    /// Thrust, aerodynamic forces and gravity at time `t`, state `s`.
+    pub fn forces(&self, t: f64, s: &State) -> Forces {
         let env = &self.environment;
-        let (flight, ambient) = self.flight(s);
+        let (flight, ambient) = self.flight(t, s);
         let q = flight.dynamic_pressure_pa;
         let alpha = self.mode.incidence(&flight, env.aerodynamics);
         let (cd, cl) = if q > 0.0 {
@@ -141,10 +158,9 @@ impl Dynamics<'_> {
             (0.0, 0.0)
         };
         let area = env.aerodynamics.reference_area_m2;
-        let lift_n = if self.mode == Mode::HoldFlightPath {
-            flight.lift_to_hold_path_n()
-        } else {
-            cl * q * area
+        let lift_n = match self.mode.held_turn_rate() {
+            Some(rate) => flight.lift_for_turn_rate_n(rate),
+            None => cl * q * area,
         };
         let (burn_rate_kg_s, thrust_n) = match self.segment {
             Some(seg) => (
@@ -162,12 +178,17 @@ impl Dynamics<'_> {
             gravity_m_s2: flight.gravity_m_s2,
             burn_rate_kg_s,
             wing_incidence_rad: alpha,
+            thrust_angle_rad: if self.mode == Mode::Attitude {
+                alpha
+            } else {
+                0.0
+            },
         }
     }
 
-    /// Time derivative of the SI state.
-    pub fn derivative(&self, s: &State) -> State {
-        let f = self.forces(s);
+    /// Time derivative of the SI state at time `t`.
+    pub fn derivative(&self, t: f64, s: &State) -> State {
+        let f = self.forces(t, s);
         let m = s.mass_kg;
         let v = s.velocity_m_s;
         let (dv, dtheta, dx, dy) = if self.mode == Mode::Vertical {
@@ -176,12 +197,14 @@ impl Dynamics<'_> {
         } else {
             let (sin, cos) = s.flight_path_angle_rad.sin_cos();
             let earth = self.environment.earth;
-            let dv = (f.thrust_n - f.drag_n) / m - f.gravity_m_s2 * sin;
-            let dtheta = if self.mode == Mode::HoldFlightPath {
-                0.0
-            } else {
-                (f.lift_n / m - f.gravity_m_s2 * cos) / v
-                    + earth.horizon_turn_rate(s.altitude_m, v * cos)
+            let (thrust_sin, thrust_cos) = f.thrust_angle_rad.sin_cos();
+            let dv = (f.thrust_n * thrust_cos - f.drag_n) / m - f.gravity_m_s2 * sin;
+            let dtheta = match self.mode.held_turn_rate() {
+                Some(rate) => rate,
+                None => {
+                    ((f.thrust_n * thrust_sin + f.lift_n) / m - f.gravity_m_s2 * cos) / v
+                        + earth.horizon_turn_rate(s.altitude_m, v * cos)
+                }
             };
             let dx = v * cos * earth.surface_factor(s.altitude_m);
             (dv, dtheta, dx, v * sin)
@@ -197,8 +220,8 @@ impl Dynamics<'_> {
     }
 
     /// Derivative of the scaled state vector (what the integrator calls).
-    pub fn vector_derivative(&self, y: &StateVector, dy: &mut StateVector) {
-        let d = self.derivative(&self.scaling.to_state(y));
+    pub fn vector_derivative(&self, t: f64, y: &StateVector, dy: &mut StateVector) {
+        let d = self.derivative(t, &self.scaling.to_state(y));
         *dy = self.scaling.to_vector(&d);
     }
 }

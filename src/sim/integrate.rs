@@ -69,8 +69,8 @@ struct Watcher<'a> {
 }
 
 impl System<f64, StateVector> for Watcher<'_> {
-    fn system(&self, _t: f64, y: &StateVector, dy: &mut StateVector) {
-        self.dynamics.vector_derivative(y, dy);
+    fn system(&self, t: f64, y: &StateVector, dy: &mut StateVector) {
+        self.dynamics.vector_derivative(t, y, dy);
     }
 
     fn solout(&mut self, t: f64, y: &StateVector, _dy: &StateVector) -> bool {

@@ -30,7 +30,7 @@ impl Sample {
     /// Observe the integrated vector `y` at time `t` under `dynamics`.
     pub fn observe(time_s: f64, phase: usize, y: &StateVector, dynamics: &Dynamics<'_>) -> Self {
         let raw = dynamics.scaling.to_state(y);
-        let forces = dynamics.forces(&raw);
+        let forces = dynamics.forces(time_s, &raw);
         let mut state = raw;
         if state.velocity_m_s < 0.0 {
             state.velocity_m_s = -state.velocity_m_s;

@@ -14,15 +14,15 @@
 //! (on the crossing's far side), and the next leg or phase starts from it exactly. The
 //! ground ends the flight in whichever phase reaches it.
 
-use super::dynamics::{Dynamics, Environment, Scaling, State, StateVector};
+use super::dynamics::{Dynamics, Environment, PhaseSchedule, Scaling, State, StateVector};
 use super::error::SimError;
 use super::integrate::{EventFunction, Leg, LegFailure, SolverStats, Stop, integrate_leg};
 use super::locate::{Located, locate_first};
 use super::record::{EventRecord, PhaseEnd, PhaseRecord, Sample, Trajectory};
 use super::watch::{Role, Watch, watch_list};
-use crate::guidance::{self, Mode, Switch};
+use crate::guidance::{self, Mode, Switch, ToMode, pitch_over, schedule};
 use crate::propulsion::{Segment, ThrustProgram};
-use crate::scenario::{EndCondition, MAX_STORED_STEPS, Phase, Scenario, event_names};
+use crate::scenario::{EndCondition, MAX_STORED_STEPS, Phase, PitchOver, Scenario, event_names};
 use std::f64::consts::FRAC_PI_2;
 
 /// Why a leg stopped.
@@ -38,6 +38,8 @@ enum LegStop {
 /// More guidance mode changes than this within [`CHATTER_WINDOW_S`] are chattering.
 const CHATTER_SWITCHES: usize = 50;
 const CHATTER_WINDOW_S: f64 = 1.0;
+/// A pitch-over entered this close to its angle, rad, is already done: it is skipped.
+const PITCH_OVER_DONE_RAD: f64 = 1e-12;
 
 /// Why a leg stopped at a known time.
 #[derive(Debug, Default, Clone, Copy)]
@@ -80,6 +82,14 @@ fn next_timed_stop(
     }
     let segment_end = engine.segment_at(t).map(|s| engine.start_s + s.end_s);
     let mut t_stop = candidates.iter().map(|c| c.0).fold(f64::INFINITY, f64::min);
+    // A schedule's kinks in time: a leg ends at each, so no step straddles one.
+    if let Some(node) = phase
+        .guidance
+        .schedule()
+        .and_then(|s| schedule::next_node_s(s, t - phase_start))
+    {
+        t_stop = t_stop.min(phase_start + node);
+    }
     if let Some(end) = segment_end {
         t_stop = t_stop.min(end);
     }
@@ -125,6 +135,7 @@ fn enter(phase: &Phase, mut s: State) -> Result<State, String> {
         ));
     }
     if let crate::scenario::GuidanceLaw::ConstantFlightPathAngle { theta_rad, .. } = phase.guidance
+        && phase.pitch_over.is_none()
         && (s.flight_path_angle_rad - theta_rad).abs() > 1e-9
     {
         return Err(format!(
@@ -153,7 +164,12 @@ struct Runner<'a> {
     engine: Engine<'a>,
     traj: Trajectory,
     table_warned: bool,
+    /// The schedule of the phase being flown, if its law reads one.
+    schedule: Option<PhaseSchedule<'a>>,
 }
+
+/// A phase's finite pitch-over while it is being flown: its settings and its turning mode.
+type PitchingOver = (PitchOver, Mode);
 
 impl<'a> Runner<'a> {
     fn fail(&self, phase: &str, time_s: f64, state: State, reason: String) -> Box<SimError> {
@@ -179,6 +195,7 @@ impl<'a> Runner<'a> {
             mode,
             segment: self.engine.segment_at(t),
             scaling: self.scaling,
+            schedule: self.schedule,
         }
     }
 
@@ -328,12 +345,22 @@ impl<'a> Runner<'a> {
         Ok((leg, stop.0, stop.1))
     }
 
-    /// The mode phase `k` starts in at (`t`, `y`); a start in a limited state is recorded.
-    fn initial_mode(&mut self, k: usize, t: f64, y: &StateVector) -> Mode {
+    /// The mode phase `k` starts in at (`t`, `y`), in its pitch-over if `pitching`; a start
+    /// in a limited state is recorded.
+    fn initial_mode(
+        &mut self,
+        k: usize,
+        (t, y): (f64, &StateVector),
+        pitching: Option<PitchingOver>,
+    ) -> Mode {
         let law = &self.sc.phases[k].guidance;
         let probe = self.dynamics(Mode::Vertical, t);
-        let (flight, _) = probe.flight(&self.scaling.to_state(y));
-        let (mode, event) = guidance::initial_mode(law, &flight, self.environment.aerodynamics);
+        let (flight, _) = probe.flight(t, &self.scaling.to_state(y));
+        let aero = self.environment.aerodynamics;
+        let (mode, event) = match pitching {
+            Some((pitch_over, turn)) => pitch_over::initial_mode(&pitch_over, turn, &flight, aero),
+            None => guidance::initial_mode(law, &flight, aero),
+        };
         if let Some(event) = event {
             let sample = Sample::observe(t, k, y, &self.dynamics(mode, t));
             self.push_phase_event(k, event, sample);
@@ -352,8 +379,13 @@ impl<'a> Runner<'a> {
         let phase = &self.sc.phases[k];
         let probe = self.dynamics(Mode::Vertical, t);
         let state = self.scaling.to_state(y);
-        let (flight, _) = probe.flight(&state);
-        let mode = switch.to.resolve(&flight, self.environment.aerodynamics);
+        let (flight, _) = probe.flight(t, &state);
+        let aero = self.environment.aerodynamics;
+        let (mode, limited) = switch.to.resolve(&phase.guidance, &flight, aero);
+        if let Some(event) = limited {
+            let sample = Sample::observe(t, k, y, &self.dynamics(mode, t));
+            self.push_phase_event(k, event, sample);
+        }
         log.switch_times.push(t);
         let recent = log
             .switch_times
@@ -391,12 +423,23 @@ impl<'a> Runner<'a> {
         let state = self.stage(k, t, state)?;
         let state = enter(phase, state).map_err(|r| self.fail(&phase.name, t, state, r))?;
         let mut y = self.scaling.to_vector(&state);
-        let mut mode = self.initial_mode(k, t, &y);
+        self.schedule = phase.guidance.schedule().map(|schedule| PhaseSchedule {
+            schedule,
+            phase_start_s: start,
+        });
+        let mut pitching = phase
+            .pitch_over
+            .filter(|p| (p.to_rad - state.flight_path_angle_rad).abs() > PITCH_OVER_DONE_RAD)
+            .map(|p| (p, pitch_over::turn_mode(&p, state.flight_path_angle_rad)));
+        let mut mode = self.initial_mode(k, (t, &y), pitching);
         let mut log = PhaseLog::default();
         let end = loop {
             let dynamics = self.dynamics(mode, t);
             let (t_stop, timed) = next_timed_stop(self.engine, phase, start, t);
-            let switches = guidance::switches(&phase.guidance, mode);
+            let switches = match pitching {
+                Some((pitch_over, turn)) => pitch_over::switches(&pitch_over, turn, mode),
+                None => guidance::switches(&phase.guidance, mode),
+            };
             let watch = watch_list(phase, &switches, &dynamics);
             let (leg, stop, location) = self.fly_leg(phase, &dynamics, (t, y), t_stop, &watch)?;
             log.stats.add(leg.stats);
@@ -437,6 +480,9 @@ impl<'a> Runner<'a> {
                     let end = match role {
                         Role::Breakpoint => None,
                         Role::Switch(switch) => {
+                            if switch.to == ToMode::PhaseLaw {
+                                pitching = None;
+                            }
                             mode = self.switch_mode(k, &switch, (t, &y), &mut log)?;
                             let sample = Sample::observe(t, k, &y, &self.dynamics(mode, t));
                             self.push_phase_event(k, switch.event, sample);
@@ -456,6 +502,16 @@ impl<'a> Runner<'a> {
                 }
             }
         };
+        if let Some((pitch_over, _)) = pitching {
+            self.traj.warnings.push(format!(
+                "phase '{}' ended at t = {t:.3} s before its pitch_over reached {} deg (theta \
+                 is {:.3} deg): the turn is too slow for the phase (a higher rate or load \
+                 factor, or a longer phase)",
+                phase.name,
+                pitch_over.to_rad.to_degrees(),
+                self.scaling.to_state(&y).flight_path_angle_rad.to_degrees()
+            ));
+        }
         self.traj.phases.push(PhaseRecord {
             name: phase.name.clone(),
             guidance: phase.guidance.name(),
@@ -572,6 +628,7 @@ pub fn simulate(sc: &Scenario) -> Result<Trajectory, Box<SimError>> {
         },
         traj: Trajectory::default(),
         table_warned: false,
+        schedule: None,
     };
     let mut state = State {
         range_m: sc.initial.range_m,
@@ -582,7 +639,14 @@ pub fn simulate(sc: &Scenario) -> Result<Trajectory, Box<SimError>> {
         impulse_n_s: 0.0,
     };
     let launch_vector = scaling.to_vector(&state);
-    let (flight, _) = runner.dynamics(Mode::Vertical, 0.0).flight(&state);
+    runner.schedule = sc.phases[0]
+        .guidance
+        .schedule()
+        .map(|schedule| PhaseSchedule {
+            schedule,
+            phase_start_s: 0.0,
+        });
+    let (flight, _) = runner.dynamics(Mode::Vertical, 0.0).flight(0.0, &state);
     let (first_mode, _) = guidance::initial_mode(
         &sc.phases[0].guidance,
         &flight,

@@ -40,7 +40,7 @@ pub struct Watch<'a> {
 }
 
 impl EventFunction for Watch<'_> {
-    fn value(&self, _t: f64, y: &StateVector) -> f64 {
+    fn value(&self, t: f64, y: &StateVector) -> f64 {
         let s = self.dynamics.scaling.to_state(y);
         match self.probe {
             Probe::Quantity { watched, value } => {
@@ -57,7 +57,7 @@ impl EventFunction for Watch<'_> {
                 observed - value
             }
             Probe::Guidance(switch) => {
-                let (flight, _) = self.dynamics.flight(&s);
+                let (flight, _) = self.dynamics.flight(t, &s);
                 switch.value(&flight, self.dynamics.environment.aerodynamics)
             }
         }
@@ -69,8 +69,8 @@ impl EventFunction for Watch<'_> {
 
 /// Everything a leg of `phase` watches under `dynamics`: the phase's crossing conditions,
 /// the ground (unless the phase ends on `impact` itself), a loop (theta past 90 deg, in a
-/// phase that is not vertical), the guidance mode's `switches`
-/// and the atmosphere's breakpoints, in that order (the first of simultaneous crossings
+/// phase that is not vertical), the guidance mode's `switches`, the Mach numbers at which
+/// the phase's schedule has a kink and the atmosphere's breakpoints, in that order (the first of simultaneous crossings
 /// wins).
 pub fn watch_list<'a>(
     phase: &Phase,
@@ -118,6 +118,14 @@ pub fn watch_list<'a>(
         direction: s.direction,
         role: Role::Switch(*s),
     }));
+    let mach_kinks = dynamics.schedule.map_or(&[][..], |p| {
+        crate::guidance::schedule::mach_nodes(p.schedule)
+    });
+    list.extend(
+        mach_kinks
+            .iter()
+            .map(|&mach| quantity(Watched::Mach, mach, Direction::Either, Role::Breakpoint)),
+    );
     let breakpoints = dynamics.environment.atmosphere.breakpoints_m();
     list.extend(breakpoints.into_iter().map(|altitude| {
         quantity(

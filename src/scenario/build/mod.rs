@@ -4,6 +4,7 @@
 
 mod checks;
 mod environment;
+mod guidance;
 mod phases;
 mod plots;
 mod propulsion;

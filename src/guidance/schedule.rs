@@ -1,0 +1,46 @@
+//! Scheduled steering: `incidence_schedule` and `pitch_program` read an angle from a table
+//! ([`crate::scenario::Schedule`]).
+//!
+//! - `incidence_schedule`: the wing incidence alpha_w(t) or alpha_w(M), the body at zero
+//!   angle of attack and the thrust along the path (Section II, assumption 3), for what-if
+//!   steering a climb or glide law does not give.
+//! - `pitch_program`: the attitude phi(t), the thrust direction above the local horizontal.
+//!   The angle of attack is alpha = phi - theta; the thrust F acts along the body axis, so
+//!   the equations of motion (Section VII) gain its normal component:
+//!   m dV/dt = F cos(alpha) - D - m g sin(theta),
+//!   m V dtheta/dt = F sin(alpha) + L - m g cos(theta) (+ the round-Earth term),
+//!   with C_D and C_L the vehicle's at alpha (for the build-up, alpha is taken as the wing
+//!   incidence: the body's own lift at incidence is not modelled, as the thesis's build-up
+//!   has the body at zero angle of attack). This is how a wingless rocket such as the A-4 is
+//!   steered off the vertical: by turning its thrust.
+//!
+//! A table is piecewise linear, so the commanded angle is continuous in time (or Mach) and
+//! each law is one mode; the nodes are leg boundaries (times) or watched crossings (Mach), so
+//! the integrator never steps across a kink.
+
+use crate::scenario::{Schedule, ScheduleAxis};
+
+/// The nodes of `schedule` still ahead of `elapsed_s` (time schedules only), s since the
+/// phase began: the times a leg should stop at.
+pub fn next_node_s(schedule: &Schedule, elapsed_s: f64) -> Option<f64> {
+    match schedule.axis {
+        ScheduleAxis::Elapsed => schedule.at.iter().copied().find(|&t| t > elapsed_s),
+        ScheduleAxis::Mach => None,
+    }
+}
+
+/// The Mach numbers at which `schedule` has a kink (Mach schedules only).
+pub fn mach_nodes(schedule: &Schedule) -> &[f64] {
+    match schedule.axis {
+        ScheduleAxis::Mach => &schedule.at,
+        ScheduleAxis::Elapsed => &[],
+    }
+}
+
+/// The scheduled angle, rad, at `elapsed_s` into the phase and Mach `mach`.
+pub fn angle(schedule: &Schedule, elapsed_s: f64, mach: f64) -> f64 {
+    match schedule.axis {
+        ScheduleAxis::Elapsed => schedule.angle_at(elapsed_s),
+        ScheduleAxis::Mach => schedule.angle_at(mach),
+    }
+}
