@@ -6,6 +6,7 @@ use crate::aero::{AeroModel, FlightCondition};
 use crate::atmosphere::AtmosphereModel;
 use crate::geometry::{Geometry, Surface};
 use crate::scenario::Scenario;
+use crate::scenario::raw::AtmosphereChoice;
 use crate::stability;
 use crate::units::{self, Dimension, Kind, STANDARD_GRAVITY};
 use schemars::JsonSchema;
@@ -58,7 +59,7 @@ pub struct OfSegment {
 pub struct SegmentInAtmosphere {
     pub segment: String,
     /// Atmosphere to use instead of the scenario's.
-    pub atmosphere: Option<AtmosphereModel>,
+    pub atmosphere: Option<AtmosphereChoice>,
 }
 
 /// An altitude in an atmosphere (the scenario's unless given).
@@ -67,7 +68,7 @@ pub struct SegmentInAtmosphere {
 pub struct AtAltitude {
     pub altitude: units::Quantity<units::Length>,
     /// Atmosphere to use instead of the scenario's.
-    pub atmosphere: Option<AtmosphereModel>,
+    pub atmosphere: Option<AtmosphereChoice>,
 }
 
 /// A segment with a specific impulse, for F = Isp x burn rate (Section VI).
@@ -94,7 +95,7 @@ pub struct AtFlight {
     pub altitude: units::Quantity<units::Length>,
     pub velocity: units::Quantity<units::Velocity>,
     /// Atmosphere to use instead of the scenario's.
-    pub atmosphere: Option<AtmosphereModel>,
+    pub atmosphere: Option<AtmosphereChoice>,
 }
 
 /// A quantity of the scenario's models, not of a trajectory.
@@ -392,7 +393,7 @@ pub fn evaluate(q: &ModelQuantity, sc: &Scenario) -> Result<f64, String> {
             seg.end_s - seg.start_s
         }
         OptimumExpansionAltitude(s) => altitude_of_pressure(
-            s.atmosphere.unwrap_or(sc.atmosphere),
+            s.atmosphere.map_or(sc.atmosphere, AtmosphereChoice::model),
             exit_pressure(sc, &s.segment)?,
         )?,
         SpeedOfSound(f) => speed_of_sound(sc, f.atmosphere, f.altitude.si),
@@ -412,9 +413,9 @@ pub fn zero_lift_drag(sc: &Scenario, mach: f64) -> Result<f64, String> {
         .0)
 }
 
-fn speed_of_sound(sc: &Scenario, atmosphere: Option<AtmosphereModel>, altitude_m: f64) -> f64 {
+fn speed_of_sound(sc: &Scenario, atmosphere: Option<AtmosphereChoice>, altitude_m: f64) -> f64 {
     atmosphere
-        .unwrap_or(sc.atmosphere)
+        .map_or(sc.atmosphere, AtmosphereChoice::model)
         .ambient(altitude_m)
         .speed_of_sound_m_s
 }

@@ -4,14 +4,10 @@
 //! two corrections for high, long flights, g_y = g (R/(R+y))^2 and the range measured along
 //! the curved surface, and omits them. Both are options here.
 
-use schemars::JsonSchema;
-use serde::Deserialize;
-
 /// IUGG mean Earth radius R1, m (Moritz, "Geodetic Reference System 1980", 2000).
 pub const MEAN_RADIUS_M: f64 = 6_371_008.8;
 
-#[derive(Debug, Default, Clone, Copy, Deserialize, JsonSchema, PartialEq, Eq)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
 pub enum EarthShape {
     /// Flat Earth (the thesis's Section VII integrations).
     #[default]
@@ -20,8 +16,7 @@ pub enum EarthShape {
     Round,
 }
 
-#[derive(Debug, Default, Clone, Copy, Deserialize, JsonSchema, PartialEq, Eq)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
 pub enum GravityModel {
     /// g = g0 everywhere (the thesis's integrations).
     #[default]

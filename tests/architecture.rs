@@ -54,9 +54,7 @@ const KNOWN_BACK_EDGES: &[(&str, &str, &str)] = &[
 
 /// Files outside `scenario/raw.rs` that still derive `Deserialize`.
 const KNOWN_DESERIALIZE: &[&str] = &[
-    "src/atmosphere/mod.rs",
     "src/audit.rs",
-    "src/earth.rs",
     "src/scenario/checks.rs",
     "src/study/file.rs",
 ];

@@ -37,16 +37,13 @@ pub struct Ambient {
 }
 
 /// Which atmosphere model (written `us1976`, `naca1925`, `vacuum` in scenario files).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, schemars::JsonSchema)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum AtmosphereModel {
     /// U.S. Standard Atmosphere 1976, see [`us1976`].
     #[default]
-    #[serde(rename = "us1976")]
     UsStandard1976,
     /// NACA standard atmosphere, NACA Report No. 218 (1925), see [`naca1925`]:
     /// not physical above about 30 km (its isothermal layer is continued).
-    #[serde(rename = "naca1925")]
     Naca1925,
     /// No atmosphere: zero temperature, pressure and density, undefined
     /// (NaN) speed of sound, at every altitude.

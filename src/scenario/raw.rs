@@ -36,7 +36,7 @@ pub struct ScenarioFile {
     pub propulsion: Option<Spanned<IncludeOr<PropulsionFile>>>,
     /// Atmosphere model; default `us1976`.
     #[serde(default)]
-    pub atmosphere: AtmosphereModel,
+    pub atmosphere: AtmosphereChoice,
     /// Earth shape and gravity; default flat Earth, constant standard gravity (the thesis's).
     #[schemars(with = "Option<EarthFile>")]
     pub earth: Option<Spanned<EarthFile>>,
@@ -374,9 +374,9 @@ pub enum ThrustLawFile {
 #[serde(deny_unknown_fields)]
 pub struct EarthFile {
     #[serde(default)]
-    pub shape: EarthShape,
+    pub shape: EarthShapeChoice,
     #[serde(default)]
-    pub gravity: GravityModel,
+    pub gravity: GravityChoice,
     /// Earth radius; default 6,371,008.8 m (IUGG mean radius).
     pub radius: Option<Quantity<Length>>,
     /// Surface gravity; default 9.80665 m/s^2 (standard gravity).
@@ -604,4 +604,69 @@ pub struct CheckFile {
     /// Compare with the same quantity of another scenario: computed = this / other - 1.
     #[schemars(with = "Option<String>")]
     pub relative_to: Option<Spanned<String>>,
+}
+
+/// Which atmosphere model (`us1976`, `naca1925`, `vacuum`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AtmosphereChoice {
+    /// U.S. Standard Atmosphere 1976 (NOAA-S/T 76-1562).
+    #[default]
+    #[serde(rename = "us1976")]
+    Us1976,
+    /// NACA standard atmosphere, NACA Report No. 218 (1925); not physical above about 30 km.
+    #[serde(rename = "naca1925")]
+    Naca1925,
+    /// No atmosphere: zero pressure and density at every altitude.
+    Vacuum,
+}
+
+impl AtmosphereChoice {
+    pub fn model(self) -> AtmosphereModel {
+        match self {
+            AtmosphereChoice::Us1976 => AtmosphereModel::UsStandard1976,
+            AtmosphereChoice::Naca1925 => AtmosphereModel::Naca1925,
+            AtmosphereChoice::Vacuum => AtmosphereModel::Vacuum,
+        }
+    }
+}
+
+/// The shape of the ground the range is measured on.
+#[derive(Debug, Default, Clone, Copy, Deserialize, JsonSchema, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum EarthShapeChoice {
+    /// Flat Earth (the thesis's Section VII integrations).
+    #[default]
+    Flat,
+    /// Spherical Earth: range along the surface, V cos(theta)/(R+y) in theta'.
+    Round,
+}
+
+impl EarthShapeChoice {
+    pub fn model(self) -> EarthShape {
+        match self {
+            EarthShapeChoice::Flat => EarthShape::Flat,
+            EarthShapeChoice::Round => EarthShape::Round,
+        }
+    }
+}
+
+/// The gravity law.
+#[derive(Debug, Default, Clone, Copy, Deserialize, JsonSchema, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum GravityChoice {
+    /// g = g0 everywhere (the thesis's integrations).
+    #[default]
+    Constant,
+    /// g = GM / (R + y)^2, g0 (R/(R+y))^2 with the default GM (thesis Section VII).
+    InverseSquare,
+}
+
+impl GravityChoice {
+    pub fn model(self) -> GravityModel {
+        match self {
+            GravityChoice::Constant => GravityModel::Constant,
+            GravityChoice::InverseSquare => GravityModel::InverseSquare,
+        }
+    }
 }

@@ -18,8 +18,8 @@ pub(super) fn build_earth(c: &mut Collector, e: Option<&Spanned<raw::EarthFile>>
     positive(c, g0, at, "earth.g0");
     positive(c, gm, at, "earth.gm");
     Earth {
-        shape: e.shape,
-        gravity: e.gravity,
+        shape: e.shape.model(),
+        gravity: e.gravity.model(),
         radius_m: radius,
         g0_m_s2: g0,
         gm_m3_s2: gm,

@@ -221,7 +221,7 @@ fn build(
             None
         }
     };
-    let atmosphere = raw.atmosphere;
+    let atmosphere = raw.atmosphere.model();
     let earth = build_earth(&mut c, raw.earth.as_ref());
     let solver = build_solver(&mut c, raw.solver.as_ref());
     let initial = build_initial(&mut c, raw.initial.as_ref());
