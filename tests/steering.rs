@@ -261,3 +261,31 @@ phases:
     });
     assert!(warned, "{:?}", t.warnings);
 }
+
+/// The equilibrium glide: zero incidence until theta falls to the glide angle (located to
+/// 1e-9 rad), then theta held there exactly wherever the wing can hold it.
+#[test]
+fn the_equilibrium_glide_enters_at_its_angle_and_holds_it() {
+    let sc =
+        match wingrange::scenario::load(Path::new("scenarios/whatif/fig24-equilibrium-glide.yaml"))
+        {
+            Ok(sc) => sc,
+            Err(e) => panic!("{e}"),
+        };
+    let t = fly(&sc);
+    let target = (-30.0_f64).to_radians();
+    let entered = event(&t, "glide.glide_entered");
+    assert!((entered.state.flight_path_angle_rad - target).abs() <= 1e-9);
+    let recovered = event(&t, "glide.lift_recovered").time_s;
+    let glide: Vec<&Sample> = t.samples.iter().filter(|s| s.phase == 2).collect();
+    for s in &glide {
+        if s.time_s < entered.time_s {
+            assert_eq!(s.forces.wing_incidence_rad, 0.0, "t = {}", s.time_s);
+        }
+        if s.time_s >= recovered {
+            let gap = (s.state.flight_path_angle_rad - target).abs();
+            assert!(gap <= 1e-9, "t = {}: theta off by {gap} rad", s.time_s);
+        }
+    }
+    assert!(glide.iter().filter(|s| s.time_s > recovered).count() > 3);
+}

@@ -14,10 +14,13 @@
 //!   incidence of the load-factor limit, whichever is smallest.
 //! - `incidence_schedule`, `pitch_program` ([`schedule`]): an angle read from a table; one
 //!   mode each, continuous (piecewise linear), the table's nodes are leg boundaries.
+//! - `equilibrium_glide` ([`equilibrium_glide`]): zero lift until theta reaches the glide
+//!   angle, then that angle held as the constant-angle climb holds its own.
 //! - a phase's `pitch_over` ([`pitch_over`]): a finite turn at the phase's start, at a rate
 //!   or a load factor, before the phase's own law.
 
 pub mod constant_flight_path_angle;
+pub mod equilibrium_glide;
 mod flight;
 pub mod max_lift_drag;
 pub mod pitch_over;
@@ -204,6 +207,10 @@ pub fn initial_mode(
             alpha_max_rad,
             max_load_factor,
         } => max_lift_drag::initial_mode(alpha_max_rad, max_load_factor, flight, aero),
+        GuidanceLaw::EquilibriumGlide {
+            theta_rad,
+            alpha_max_rad,
+        } => equilibrium_glide::initial_mode(theta_rad, alpha_max_rad, flight, aero),
     }
 }
 
@@ -223,5 +230,9 @@ pub fn switches(law: &GuidanceLaw, mode: Mode) -> Vec<Switch> {
             alpha_max_rad,
             max_load_factor,
         } => max_lift_drag::switches(alpha_max_rad, max_load_factor, mode),
+        GuidanceLaw::EquilibriumGlide {
+            theta_rad,
+            alpha_max_rad,
+        } => equilibrium_glide::switches(theta_rad, alpha_max_rad, mode),
     }
 }

@@ -25,6 +25,9 @@ pub const ALPHA_RECOVERED: &str = "alpha_recovered";
 pub const LOAD_LIMITED: &str = "load_limited";
 pub const LOAD_RECOVERED: &str = "load_recovered";
 
+/// Equilibrium glide: the path has steepened to the glide angle, which is held from here.
+pub const GLIDE_ENTERED: &str = "glide_entered";
+
 /// A phase's finite pitch-over reaches its angle; the phase's own law takes over.
 pub const PITCH_OVER_END: &str = "pitch_over_end";
 
@@ -60,6 +63,7 @@ pub fn phase_end_aliases(phase: &str, condition: &str) -> Vec<String> {
 pub fn guidance_events(law: &GuidanceLaw) -> &'static [&'static str] {
     match law {
         GuidanceLaw::ConstantFlightPathAngle { .. } => &[LIFT_LIMITED, LIFT_RECOVERED],
+        GuidanceLaw::EquilibriumGlide { .. } => &[GLIDE_ENTERED, LIFT_LIMITED, LIFT_RECOVERED],
         GuidanceLaw::MaxLiftDrag {
             max_load_factor: Some(_),
             ..

@@ -109,6 +109,9 @@ pub enum GuidanceLaw {
     /// Attitude (the thrust direction above the local horizontal, rad) read from a schedule:
     /// the thrust leaves the flight path and the angle of attack is attitude - theta.
     PitchProgram(Schedule),
+    /// Walther's equilibrium glide: zero lift until theta falls to `theta_rad`, then that
+    /// angle held as [`GuidanceLaw::ConstantFlightPathAngle`] holds its climb.
+    EquilibriumGlide { theta_rad: f64, alpha_max_rad: f64 },
 }
 
 impl GuidanceLaw {
@@ -122,6 +125,7 @@ impl GuidanceLaw {
             GuidanceLaw::MaxLiftDrag { .. } => "max_lift_drag",
             GuidanceLaw::IncidenceSchedule(_) => "incidence_schedule",
             GuidanceLaw::PitchProgram(_) => "pitch_program",
+            GuidanceLaw::EquilibriumGlide { .. } => "equilibrium_glide",
         }
     }
 

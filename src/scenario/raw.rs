@@ -491,6 +491,20 @@ pub enum GuidanceFile {
     /// time in the phase: the thrust leaves the flight path, the angle of attack is
     /// attitude - theta, and lift and drag are the vehicle's at that angle.
     PitchProgram(PitchProgramFile),
+    /// Walther's equilibrium glide (the thesis's Ref. 5): zero lift until the path has
+    /// steepened to `angle`, then that glide angle held by the wing (lift = weight component),
+    /// at alpha_max where the air is too thin (events `glide_entered`, `lift_limited`,
+    /// `lift_recovered`).
+    EquilibriumGlide(EquilibriumGlideFile),
+}
+
+/// Options of the equilibrium glide.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EquilibriumGlideFile {
+    /// The glide angle, below the horizontal (negative, e.g. `-30 deg`); at maximum L/D it is
+    /// -atan(1 / (L/D)max) (`inspect max-ld` gives (L/D)max).
+    pub angle: Quantity<Angle>,
 }
 
 /// A wing-incidence schedule: `incidence` at each `elapsed` time or at each `mach` number

@@ -88,6 +88,24 @@ pub(super) fn build_guidance(
         }
         raw::GuidanceFile::MaxLiftDrag(m) => max_lift_drag(c, &place, m),
         raw::GuidanceFile::IncidenceSchedule(s) => incidence_schedule(c, &place, s),
+        raw::GuidanceFile::EquilibriumGlide(e) => {
+            let alpha_max_rad = place.alpha_max(c, "equilibrium_glide");
+            if !(e.angle.si < 0.0 && e.angle.si > -FRAC_PI_2) {
+                c.error(
+                    place.at,
+                    &format!("{}.equilibrium_glide.angle", place.path),
+                    format!(
+                        "{} is not a glide angle: it must lie strictly between -90 deg and 0 \
+                         deg (a glide descends)",
+                        e.angle
+                    ),
+                );
+            }
+            GuidanceLaw::EquilibriumGlide {
+                theta_rad: e.angle.si,
+                alpha_max_rad,
+            }
+        }
         raw::GuidanceFile::PitchProgram(p) => {
             let at: Vec<f64> = p.elapsed.iter().map(|t| t.si).collect();
             let field = format!("{}.pitch_program", place.path);
