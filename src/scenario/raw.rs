@@ -72,6 +72,7 @@ pub struct ScenarioFile {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PlotFile {
+    /// The quantity on the x axis (`time`, `range`, `altitude`, `mach`, ...).
     pub x: QuantityName,
     /// Unit of the x axis (`s`, `km`, `mi`); omit for Mach.
     #[schemars(with = "Option<String>")]
@@ -88,6 +89,7 @@ pub struct PlotFile {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RecordFile {
+    /// The quantity to record (as for checks: `range`, `velocity`, `mach`, ...).
     pub quantity: QuantityName,
     /// An event name (`apogee`, `burnout`, `glide.end`, ...) or `max`, `min`, `end`.
     #[schemars(with = "String")]
@@ -101,15 +103,21 @@ pub struct RecordFile {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct AuditFile {
+    /// A name for the audit, unique in the file.
     #[schemars(with = "String")]
     pub id: Spanned<String>,
+    /// The model quantity to evaluate, with its arguments.
     #[schemars(with = "ModelQuantity")]
     pub model: Spanned<ModelQuantity>,
+    /// The thesis's value, with a unit of the quantity's dimension (`0.0122`, `6.3 psi`).
     #[schemars(with = "TextOrNumber")]
     pub reference: Spanned<String>,
+    /// How far the model may be from the reference: `1 %`, or a value with a unit.
     #[schemars(with = "TextOrNumber")]
     pub tolerance: Spanned<String>,
+    /// Where the reference comes from (table, section, figure of the thesis).
     pub source: String,
+    /// If the thesis's number is known to be wrong: why (the verdict is then `erratum`).
     pub erratum: Option<String>,
     /// What is known about a disagreement that is not a thesis error (printed with the verdict).
     pub note: Option<String>,
@@ -176,9 +184,11 @@ impl<T: JsonSchema> JsonSchema for IncludeOr<T> {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct VehicleFile {
+    /// The vehicle's name in reports.
     pub name: String,
     /// Where the numbers come from.
     pub source: Option<String>,
+    /// Body of revolution: length, diameter, nose (Table I).
     pub body: BodyFile,
     /// Wing planform; absent for a wingless vehicle (configuration D).
     #[schemars(with = "Option<SurfaceFile>")]
@@ -186,19 +196,25 @@ pub struct VehicleFile {
     /// Tail planform: Table I's area is the total of the four fins.
     #[schemars(with = "Option<SurfaceFile>")]
     pub tail: Option<Spanned<SurfaceFile>>,
+    /// Weights of Table I: payload, structure, propellant.
     pub mass: MassFile,
     /// Centre of gravity, measured forward from the base.
     pub center_of_gravity: Option<Quantity<Length>>,
+    /// Reference area and coefficient model (tables or the Section IV-V build-up).
     pub aerodynamics: AeroFile,
 }
 
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BodyFile {
+    /// Overall body length.
     pub length: Quantity<Length>,
+    /// Body diameter (the reference length: the thesis's coefficients are on d^2).
     #[schemars(with = "Quantity<Length>")]
     pub diameter: Spanned<Quantity<Length>>,
+    /// Length of the conical nose; give this or `nose_half_angle`.
     pub nose_length: Option<Quantity<Length>>,
+    /// Half-angle of the conical nose; give this or `nose_length`.
     pub nose_half_angle: Option<Quantity<Angle>>,
 }
 
@@ -206,9 +222,13 @@ pub struct BodyFile {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SurfaceFile {
+    /// Planform area (for a tail: the total of all fins).
     pub area: Quantity<Area>,
+    /// Span (for a tail: of one fin, root to tip).
     pub span: Quantity<Length>,
+    /// Chord at the root.
     pub root_chord: Quantity<Length>,
+    /// Sweep of the leading edge.
     pub leading_edge_sweep: Quantity<Angle>,
     /// Thickness / chord, a plain ratio (0.06 for 6 percent).
     pub thickness_ratio: f64,
@@ -225,10 +245,13 @@ pub struct SurfaceFile {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MassFile {
+    /// Payload mass; default 0.
     #[schemars(with = "Option<Quantity<Mass>>")]
     pub payload: Option<Spanned<Quantity<Mass>>>,
+    /// Structure (empty) mass.
     #[schemars(with = "Quantity<Mass>")]
     pub structure: Spanned<Quantity<Mass>>,
+    /// Propellant mass at launch.
     #[schemars(with = "Quantity<Mass>")]
     pub propellant: Spanned<Quantity<Mass>>,
 }
@@ -255,12 +278,16 @@ pub struct AeroFile {
 #[derive(Debug, Default, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BuildUpFile {
+    /// Skin-friction model; default `thesis` (the thesis's C_f = 0.002).
     #[serde(default)]
     pub skin_friction: FrictionChoice,
+    /// Base-pressure correlation; default Love (NACA TN 3819).
     #[serde(default)]
     pub base_pressure: BaseChoice,
+    /// Nose wave-drag model; default the exact conical flow (Taylor-Maccoll).
     #[serde(default)]
     pub nose_wave: NoseChoice,
+    /// Induced-drag coefficient; default linear theory.
     #[serde(default)]
     pub induced_drag: InducedChoice,
 }
@@ -315,11 +342,15 @@ pub enum InducedChoice {
 pub struct TableFile {
     /// Where the numbers come from.
     pub source: Option<String>,
+    /// Mach numbers, strictly increasing.
     #[schemars(with = "Vec<f64>")]
     pub mach: Spanned<Vec<f64>>,
+    /// Wing incidences of the grid's columns, strictly increasing (2-D tables only).
     pub alpha: Option<Vec<Quantity<Angle>>>,
+    /// The coefficient at each Mach number (1-D tables).
     #[schemars(with = "Option<Vec<f64>>")]
     pub values: Option<Spanned<Vec<f64>>>,
+    /// One row per Mach number, one value per incidence (2-D tables).
     #[schemars(with = "Option<Vec<Vec<f64>>>")]
     pub grid: Option<Spanned<Vec<Vec<f64>>>>,
 }
@@ -328,8 +359,11 @@ pub struct TableFile {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PropulsionFile {
+    /// The program's name in reports.
     pub name: Option<String>,
+    /// Where the numbers come from.
     pub source: Option<String>,
+    /// The segments, burnt in order.
     #[schemars(with = "Vec<SegmentFile>")]
     pub segments: Spanned<Vec<SegmentFile>>,
 }
@@ -338,8 +372,10 @@ pub struct PropulsionFile {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SegmentFile {
+    /// Unique segment name (events `<name>.burnout`).
     #[schemars(with = "String")]
     pub name: Spanned<String>,
+    /// Propellant mass flow (`262.5 lb/s`).
     #[schemars(with = "Quantity<MassFlowRate>")]
     pub burn_rate: Spanned<Quantity<MassFlowRate>>,
     /// Burn time of this segment. Give this or `propellant`; the last segment may give
@@ -349,6 +385,7 @@ pub struct SegmentFile {
     /// Propellant burnt in this segment.
     #[schemars(with = "Option<Quantity<Mass>>")]
     pub propellant: Option<Spanned<Quantity<Mass>>>,
+    /// How thrust depends on ambient pressure (Table II's F = F_v + (P_e - P_0) f_e, or a constant, or a specific impulse).
     pub thrust: ThrustLawFile,
 }
 
@@ -373,8 +410,10 @@ pub enum ThrustLawFile {
 #[derive(Debug, Default, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct EarthFile {
+    /// `flat` (default, the thesis's) or `round`.
     #[serde(default)]
     pub shape: EarthShapeChoice,
+    /// `constant` (default, the thesis's) or `inverse_square`.
     #[serde(default)]
     pub gravity: GravityChoice,
     /// Earth radius; default 6,371,008.8 m (IUGG mean radius).
@@ -388,6 +427,7 @@ pub struct EarthFile {
 #[derive(Debug, Default, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SolverFile {
+    /// `dop853` (default) or `dopri5`.
     #[serde(default)]
     pub method: SolverMethod,
     /// Relative tolerance; default 1e-10.
@@ -414,9 +454,13 @@ pub enum SolverMethod {
 #[derive(Debug, Default, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct InitialFile {
+    /// Altitude at launch; default 0.
     pub altitude: Option<Quantity<Length>>,
+    /// Horizontal range at launch; default 0.
     pub range: Option<Quantity<Length>>,
+    /// Speed at launch; default 0 (on the pad).
     pub velocity: Option<Quantity<Velocity>>,
+    /// Flight-path angle at launch; default 90 deg.
     pub flight_path_angle: Option<Quantity<Angle>>,
 }
 
@@ -424,8 +468,10 @@ pub struct InitialFile {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PhaseFile {
+    /// Unique phase name, no `.` (events `<phase>.<event>`).
     #[schemars(with = "String")]
     pub name: Spanned<String>,
+    /// How the vehicle is steered in this phase.
     #[schemars(with = "GuidanceFile")]
     pub guidance: Spanned<GuidanceFile>,
     /// Flight-path angle set at the phase's start: an instantaneous turn that keeps the speed
@@ -579,7 +625,9 @@ pub enum UntilFile {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CrossingFile<Q> {
+    /// The threshold.
     pub crosses: Q,
+    /// `either` (default), `rising` or `falling`.
     #[serde(default)]
     pub direction: Direction,
 }
@@ -597,8 +645,10 @@ pub enum Direction {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CheckFile {
+    /// A name for the check, unique in the file.
     #[schemars(with = "String")]
     pub id: Spanned<String>,
+    /// The quantity checked (`range`, `velocity`, `mach`, `altitude`, ...).
     pub quantity: QuantityName,
     /// An event name (`apogee`, `burnout`, `boost.end`, ...) or `max`, `min`, `end`.
     #[schemars(with = "String")]
