@@ -73,6 +73,44 @@ pub fn guidance_events(law: &GuidanceLaw) -> &'static [&'static str] {
     }
 }
 
+/// The names phase `p`'s events answer to, added to `known`; the bare names (without the
+/// phase) added to `bare` with the phase as an owner.
+fn phase_event_names(
+    p: &Phase,
+    known: &mut BTreeSet<String>,
+    bare: &mut BTreeMap<String, Vec<String>>,
+) {
+    known.insert(phase_end(&p.name));
+    // The ground ends the flight in any phase, so `impact` happens at most once.
+    known.insert(in_phase(&p.name, IMPACT));
+    if !p.guidance.is_vertical() {
+        known.insert(in_phase(&p.name, LOOPED));
+    }
+    if p.stage.is_some() {
+        known.insert(in_phase(&p.name, STAGING));
+        let owners = bare.entry(STAGING.to_string()).or_default();
+        owners.push(format!("phase {}", p.name));
+    }
+    let ends = p
+        .ends
+        .iter()
+        .map(EndCondition::name)
+        .filter(|&n| n != IMPACT);
+    let pitch_over: &[&str] = match p.pitch_over {
+        Some(_) => &[PITCH_OVER_END, LIFT_LIMITED, LIFT_RECOVERED],
+        None => &[],
+    };
+    let events = guidance_events(&p.guidance).iter().chain(pitch_over);
+    for name in ends.chain(events.copied()) {
+        let owners = bare.entry(name.to_string()).or_default();
+        let owner = format!("phase {}", p.name);
+        if !owners.contains(&owner) {
+            owners.push(owner);
+        }
+        known.insert(in_phase(&p.name, name));
+    }
+}
+
 /// The names events of this scenario can answer to.
 pub struct EventNames {
     pub known: BTreeSet<String>,
@@ -86,35 +124,7 @@ pub fn possible_event_names(phases: &[Phase], program: Option<&ThrustProgram>) -
     let mut known: BTreeSet<String> = [LAUNCH.to_string(), IMPACT.to_string()].into();
     let mut bare: BTreeMap<String, Vec<String>> = BTreeMap::new();
     for p in phases {
-        known.insert(phase_end(&p.name));
-        // The ground ends the flight in any phase, so `impact` happens at most once.
-        known.insert(in_phase(&p.name, IMPACT));
-        if !p.guidance.is_vertical() {
-            known.insert(in_phase(&p.name, LOOPED));
-        }
-        if p.stage.is_some() {
-            known.insert(in_phase(&p.name, STAGING));
-            let owners = bare.entry(STAGING.to_string()).or_default();
-            owners.push(format!("phase {}", p.name));
-        }
-        let ends = p
-            .ends
-            .iter()
-            .map(EndCondition::name)
-            .filter(|&n| n != IMPACT);
-        let pitch_over: &[&str] = match p.pitch_over {
-            Some(_) => &[PITCH_OVER_END, LIFT_LIMITED, LIFT_RECOVERED],
-            None => &[],
-        };
-        let events = guidance_events(&p.guidance).iter().chain(pitch_over);
-        for name in ends.chain(events.copied()) {
-            let owners = bare.entry(name.to_string()).or_default();
-            let owner = format!("phase {}", p.name);
-            if !owners.contains(&owner) {
-                owners.push(owner);
-            }
-            known.insert(in_phase(&p.name, name));
-        }
+        phase_event_names(p, &mut known, &mut bare);
     }
     for stage_program in phases
         .iter()

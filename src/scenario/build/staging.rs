@@ -32,29 +32,7 @@ pub(super) fn build_stage(
     } = stage.value;
     let file = c.file;
     let before = stack.mass_after_burn_kg;
-    let mut new_vehicle = None;
-    let dropped = match (vehicle, &jettison) {
-        (Some(_), Some(j)) => {
-            c.error(
-                Some(j.referenced),
-                &format!("{path}.stage.jettison"),
-                "give `vehicle` (the mass dropped is what the stack has beyond it) or \
-                 `jettison`, not both",
-            );
-            None
-        }
-        (Some(v), None) => {
-            let built = included(c, file, v, &format!("{path}.stage.vehicle"), |f, p, v| {
-                build_vehicle(f, p, v)
-            })?;
-            let dropped = before - built.launch_mass_kg;
-            new_vehicle = Some(built);
-            Some(dropped)
-        }
-        (None, Some(j)) => Some(j.value.si),
-        (None, None) => Some(0.0),
-    };
-    let dropped = dropped?;
+    let (dropped, new_vehicle) = dropped_mass(c, (vehicle, jettison.as_ref()), path, before)?;
     let nothing_happens = dropped == 0.0 && new_vehicle.is_none() && propulsion.is_none();
     let drops_a_part = dropped > 0.0 && dropped < before;
     if nothing_happens || (dropped != 0.0 && !drops_a_part) {
@@ -104,6 +82,39 @@ pub(super) fn build_stage(
         vehicle: new_vehicle.map(Box::new),
         program,
     })
+}
+
+/// What a stage drops from a stack of `before` kg, and the vehicle it switches to: the
+/// stack's excess over a new `vehicle`, or the `jettison`ed mass (not both).
+fn dropped_mass(
+    c: &mut Collector,
+    (vehicle, jettison): (
+        Option<Spanned<raw::IncludeOr<raw::VehicleFile>>>,
+        Option<&Spanned<crate::units::Quantity<crate::units::Mass>>>,
+    ),
+    path: &str,
+    before: f64,
+) -> Option<(f64, Option<Vehicle>)> {
+    let file = c.file;
+    match (vehicle, jettison) {
+        (Some(_), Some(j)) => {
+            c.error(
+                Some(j.referenced),
+                &format!("{path}.stage.jettison"),
+                "give `vehicle` (the mass dropped is what the stack has beyond it) or \
+                 `jettison`, not both",
+            );
+            None
+        }
+        (Some(v), None) => {
+            let built = included(c, file, v, &format!("{path}.stage.vehicle"), |f, p, v| {
+                build_vehicle(f, p, v)
+            })?;
+            Some((before - built.launch_mass_kg, Some(built)))
+        }
+        (None, Some(j)) => Some((j.value.si, None)),
+        (None, None) => Some((0.0, None)),
+    }
 }
 
 /// The included or inline file `field`, built by `build`, its problems recorded in `c`.
