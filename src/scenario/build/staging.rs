@@ -7,6 +7,7 @@ use super::{Collector, include, prefix_for, unedited};
 use crate::propulsion::ThrustProgram;
 use crate::scenario::model::{Stage, Vehicle};
 use crate::scenario::raw;
+use crate::units::{Mass, Quantity};
 use serde_saphyr::Spanned;
 
 /// What the loader knows of the stack as the phases go by.
@@ -32,7 +33,7 @@ pub(super) fn build_stage(
     } = stage.value;
     let file = c.file;
     let before = stack.mass_after_burn_kg;
-    let (dropped, new_vehicle) = dropped_mass(c, (vehicle, jettison.as_ref()), path, before)?;
+    let (dropped, new_vehicle) = dropped_mass(c, vehicle, jettison.as_ref(), (path, before))?;
     let nothing_happens = dropped == 0.0 && new_vehicle.is_none() && propulsion.is_none();
     let drops_a_part = dropped > 0.0 && dropped < before;
     if nothing_happens || (dropped != 0.0 && !drops_a_part) {
@@ -88,12 +89,9 @@ pub(super) fn build_stage(
 /// stack's excess over a new `vehicle`, or the `jettison`ed mass (not both).
 fn dropped_mass(
     c: &mut Collector,
-    (vehicle, jettison): (
-        Option<Spanned<raw::IncludeOr<raw::VehicleFile>>>,
-        Option<&Spanned<crate::units::Quantity<crate::units::Mass>>>,
-    ),
-    path: &str,
-    before: f64,
+    vehicle: Option<Spanned<raw::IncludeOr<raw::VehicleFile>>>,
+    jettison: Option<&Spanned<Quantity<Mass>>>,
+    (path, before): (&str, f64),
 ) -> Option<(f64, Option<Vehicle>)> {
     let file = c.file;
     match (vehicle, jettison) {
