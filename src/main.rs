@@ -56,6 +56,10 @@ enum Command {
         /// them.
         #[arg(long, value_name = "K/N")]
         shard: Option<String>,
+        /// Print each scenario's events (time, altitude, velocity, Mach, mass) after its
+        /// checks and records.
+        #[arg(long)]
+        events: bool,
     },
     /// Combine a study's shards (`run --shard K/N`) into the `study.csv` and `summary.json`
     /// a single run writes.
@@ -206,10 +210,19 @@ fn claim_reports(reports: &Path) -> Result<report::ReportsLock, ExitCode> {
     Ok(lock)
 }
 
+/// How `run` runs and what it prints beyond the verdicts.
+#[derive(Debug, Clone, Copy)]
+struct RunSettings {
+    /// Scenarios simulated at once.
+    jobs: usize,
+    /// Print each run's events table.
+    events: bool,
+}
+
 fn run(
     paths: &[PathBuf],
     reports: &Path,
-    jobs: usize,
+    settings: RunSettings,
     allow_outside_tree: bool,
     set: &[Override],
     shard: Option<study::shard::Shard>,
@@ -236,7 +249,7 @@ fn run(
         return ExitCode::from(2);
     }
     if files.is_empty() {
-        return run_studies(&studies, &options, reports, jobs, shard);
+        return run_studies(&studies, &options, reports, settings.jobs, shard);
     }
     let scenarios = match suite::load_all_with(&files, &options, set) {
         Ok(s) => s,
@@ -265,7 +278,7 @@ fn run(
     let mut out = Printer::new(std::io::stdout().lock());
     let mut tally = Tally::default();
     let mut run_failed = false;
-    let outcomes = suite::run_all(scenarios, jobs);
+    let outcomes = suite::run_all(scenarios, settings.jobs);
     for outcome in &outcomes {
         let sc = &outcome.scenario;
         let name = text::escape_controls(&sc.name);
@@ -299,6 +312,11 @@ fn run(
                 let value = validate::record_value(r, traj);
                 out.line(&report::console::record_line(&sc.name, r, &value));
             }
+            if settings.events && !sc.phases.is_empty() {
+                for line in report::console::events_table(&sc.name, traj) {
+                    out.line(&line);
+                }
+            }
         }
     }
     if let After::FiguresAndPdf { scenarios } = after {
@@ -322,7 +340,7 @@ fn run(
     let studies_code = if studies.is_empty() {
         ExitCode::SUCCESS
     } else {
-        run_studies(&studies, &options, reports, jobs, None)
+        run_studies(&studies, &options, reports, settings.jobs, None)
     };
     if tally.failed > 0 || run_failed || tally.unwritten > 0 {
         ExitCode::from(1)
@@ -627,7 +645,10 @@ fn main() -> ExitCode {
         None => run(
             &[],
             Path::new("reports"),
-            default_jobs(),
+            RunSettings {
+                jobs: default_jobs(),
+                events: false,
+            },
             false,
             &[],
             None,
@@ -644,7 +665,10 @@ fn main() -> ExitCode {
         }) => run(
             &paths,
             &reports,
-            jobs.unwrap_or_else(default_jobs),
+            RunSettings {
+                jobs: jobs.unwrap_or_else(default_jobs),
+                events: false,
+            },
             allow_outside_tree,
             &[],
             None,
@@ -659,6 +683,7 @@ fn main() -> ExitCode {
             allow_outside_tree,
             set,
             shard,
+            events,
         }) => {
             let shard = match shard.as_deref().map(study::shard::Shard::parse) {
                 None => None,
@@ -672,7 +697,10 @@ fn main() -> ExitCode {
                 Ok(set) => run(
                     &paths,
                     &reports,
-                    jobs.unwrap_or_else(default_jobs),
+                    RunSettings {
+                        jobs: jobs.unwrap_or_else(default_jobs),
+                        events,
+                    },
                     allow_outside_tree,
                     &set,
                     shard,

@@ -242,3 +242,55 @@ fn records_print_their_numbers_without_a_reference() {
     assert!(summary.is_ok_and(|s| s.contains("\"records\"") && s.contains("\"unit\": \"ft\"")));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `--events`: a table of each run's events with their time, altitude, velocity, Mach and
+/// mass, after the checks and records.
+#[test]
+fn events_prints_a_table_of_the_runs_events() {
+    let dir = temp_dir("events");
+    let reports = dir.join("reports");
+    let out = wingrange(&[
+        "run",
+        "tests/cases/record-only.yaml",
+        "--events",
+        "--reports",
+        reports.to_str().unwrap_or_default(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    let lines: Vec<&str> = stdout.lines().collect();
+    let header = lines
+        .iter()
+        .position(|l| l.starts_with("events of record-only:"))
+        .unwrap_or_else(|| panic!("no events table: {stdout}"));
+    let columns = lines[header + 1];
+    for word in [
+        "event",
+        "phase",
+        "time s",
+        "altitude m",
+        "velocity m/s",
+        "Mach",
+        "mass kg",
+    ] {
+        assert!(columns.contains(word), "{columns}");
+    }
+    let rows: Vec<Vec<&str>> = lines[header + 2..]
+        .iter()
+        .take_while(|l| l.starts_with("  "))
+        .map(|l| l.split_whitespace().collect())
+        .collect();
+    let names: Vec<&str> = rows.iter().map(|r| r[0]).collect();
+    assert_eq!(names, ["launch", "apogee", "impact"], "{stdout}");
+    // Apogee of 100 m/s straight up in vacuum: t = V / g = 10.1972 s, y = V^2 / (2 g) = 509.86 m.
+    assert_eq!(&rows[1][1..4], ["up", "10.1972", "509.86"], "{stdout}");
+    // Without --events no table.
+    let plain = wingrange(&[
+        "run",
+        "tests/cases/record-only.yaml",
+        "--reports",
+        reports.to_str().unwrap_or_default(),
+    ]);
+    assert!(!String::from_utf8_lossy(&plain.stdout).contains("events of"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

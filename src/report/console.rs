@@ -133,6 +133,50 @@ pub fn record_line(
     )
 }
 
+/// `v` with `decimals` decimals, without the sign of a value that rounds to zero (an impact's
+/// altitude of -1e-12 m prints as 0.00).
+fn fixed(v: f64, decimals: usize) -> String {
+    let text = format!("{v:.decimals$}");
+    match text.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => text,
+    }
+}
+
+/// The events table of one run (`run --events`): a header, then one line per event with
+/// its time, altitude, speed, Mach number and mass, SI, in the order they happened.
+pub fn events_table(scenario: &str, traj: &crate::sim::Trajectory) -> Vec<String> {
+    let mut lines = vec![format!(
+        "events of {}:\n  {:<28} {:<12} {:>14} {:>14} {:>13} {:>9} {:>13}",
+        escape_controls(scenario),
+        "event",
+        "phase",
+        "time s",
+        "altitude m",
+        "velocity m/s",
+        "Mach",
+        "mass kg"
+    )];
+    for e in &traj.events {
+        let s = &e.sample;
+        let mach = if s.forces.mach.is_finite() {
+            format!("{:.4}", s.forces.mach)
+        } else {
+            "-".into()
+        };
+        lines.push(format!(
+            "  {:<28} {:<12} {:>14} {:>14} {:>13} {mach:>9} {:>13}",
+            escape_controls(&e.name),
+            escape_controls(&e.phase),
+            fixed(s.time_s, 4),
+            fixed(s.state.altitude_m, 2),
+            fixed(s.state.velocity_m_s, 3),
+            fixed(s.state.mass_kg, 3)
+        ));
+    }
+    lines
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -8,6 +8,9 @@ use std::collections::{BTreeMap, BTreeSet};
 
 /// Launch: the first sample of every run.
 pub const LAUNCH: &str = "launch";
+/// The vehicle leaves the pad: the first instant its thrust exceeds its weight (a name of
+/// `launch` when that is at once).
+pub const LIFTOFF: &str = "liftoff";
 /// The vehicle's last segment is exhausted.
 pub const BURNOUT: &str = "burnout";
 /// The segment burning when a phase began (or a later one) is exhausted.

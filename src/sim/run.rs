@@ -25,6 +25,8 @@ use crate::propulsion::{Segment, ThrustProgram};
 use crate::scenario::{EndCondition, MAX_STORED_STEPS, Phase, Scenario, event_names};
 use std::f64::consts::FRAC_PI_2;
 
+mod pad;
+
 /// Why a leg stopped.
 enum LegStop {
     /// At the leg's planned end time.
@@ -390,6 +392,8 @@ impl<'a> Runner<'a> {
         let start = t;
         let state = self.stage(k, t, state)?;
         let state = enter(phase, state).map_err(|r| self.fail(&phase.name, t, state, r))?;
+        let (t_liftoff, state) = self.hold_on_pad(k, t, state)?;
+        t = t_liftoff;
         let mut y = self.scaling.to_vector(&state);
         let mut mode = self.initial_mode(k, t, &y);
         let mut log = PhaseLog::default();

@@ -252,7 +252,12 @@ fn build(
             format!("'{name}' cannot name a report folder: use letters, digits, '-', '_', '.'"),
         );
     }
-    let event_names = possible_event_names(&phases, program.as_ref());
+    let mut event_names = possible_event_names(&phases, program.as_ref());
+    if let Some(first) = phases.first().filter(|p| starts_on_pad(&initial, p)) {
+        use super::event_names::{LIFTOFF, in_phase};
+        event_names.known.insert(LIFTOFF.to_string());
+        event_names.known.insert(in_phase(&first.name, LIFTOFF));
+    }
     let audit_places: Vec<Location> = raw.audit.iter().map(|a| a.model.referenced).collect();
     let checks = build_checks(&mut c, raw.expect, raw.audit, &event_names);
     let records = build_records(&mut c, raw.record, &event_names);
@@ -293,6 +298,12 @@ fn build(
         }
     }
     c.finish(scenario)
+}
+
+/// Whether the flight starts on the pad (at rest on the surface, flown vertically): it then
+/// holds there until its thrust exceeds its weight, and records `liftoff`.
+fn starts_on_pad(initial: &super::model::InitialState, first: &super::model::Phase) -> bool {
+    initial.velocity_m_s == 0.0 && initial.altitude_m <= 0.0 && first.guidance.is_vertical()
 }
 
 /// A number to check, with the text to show it by (a quantity in the unit it was written in).
