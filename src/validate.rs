@@ -79,36 +79,43 @@ impl CheckResult {
 
 /// The SI value of `quantity` in `sample`.
 pub fn quantity_of(quantity: QuantityName, sample: &Sample) -> f64 {
-    use QuantityName::*;
-    let s = &sample.state;
-    let f = &sample.forces;
-    match quantity {
-        Time => sample.time_s,
-        Altitude => s.altitude_m,
-        Range => s.range_m,
-        Velocity => s.velocity_m_s,
-        VerticalVelocity => sample.vertical_velocity_m_s(),
-        FlightPathAngle => s.flight_path_angle_rad,
-        Mass => s.mass_kg,
-        Mach => f.mach,
-        DynamicPressure => f.dynamic_pressure_pa,
-        Thrust => f.thrust_n,
-        Drag => f.drag_n,
-        Lift => f.lift_n,
-        TotalImpulse => s.impulse_n_s,
-    }
+    sample.quantity(quantity)
+}
+
+/// The samples an extremum at `point` ranges over: every sample and located extremum of the
+/// run, or those of one phase's time span [start, end] (its start is the previous phase's
+/// end).
+fn extremum_samples<'a>(
+    traj: &'a Trajectory,
+    point: &CheckPoint,
+) -> Result<Vec<&'a Sample>, String> {
+    let all = traj.samples.iter().chain(&traj.extrema);
+    let CheckPoint::InPhase { phase, .. } = point else {
+        return Ok(all.collect());
+    };
+    let Some(record) = traj.phases.iter().find(|p| &p.name == phase) else {
+        return Err(format!("phase '{phase}' was not flown in this run"));
+    };
+    let (start, end) = (record.start_s, record.end_s);
+    Ok(all
+        .filter(|s| s.time_s >= start && s.time_s <= end)
+        .collect())
 }
 
 /// The quantity's value at `point` of `traj`, SI.
 pub fn read(traj: &Trajectory, quantity: QuantityName, point: &CheckPoint) -> Result<f64, String> {
-    let values = || traj.samples.iter().map(|s| quantity_of(quantity, s));
     match point {
-        CheckPoint::Max => values()
-            .reduce(f64::max)
-            .ok_or("the run has no samples".into()),
-        CheckPoint::Min => values()
-            .reduce(f64::min)
-            .ok_or("the run has no samples".into()),
+        CheckPoint::Max | CheckPoint::Min | CheckPoint::InPhase { .. } => {
+            let values = extremum_samples(traj, point)?
+                .into_iter()
+                .map(|s| quantity_of(quantity, s));
+            let extreme = if point.extremum() == Some(true) {
+                values.reduce(f64::max)
+            } else {
+                values.reduce(f64::min)
+            };
+            extreme.ok_or("the run has no samples".into())
+        }
         CheckPoint::End => traj
             .samples
             .last()

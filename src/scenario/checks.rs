@@ -67,18 +67,36 @@ impl QuantityName {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum CheckPoint {
     Event(String),
+    /// The largest value over the run.
     Max,
+    /// The smallest value over the run.
     Min,
+    /// The largest (`max`) or smallest value within one phase: `<phase>.max`, `<phase>.min`.
+    InPhase {
+        phase: String,
+        max: bool,
+        /// The text it was written as.
+        label: String,
+    },
     End,
 }
 
 impl CheckPoint {
     pub fn parse(text: &str) -> CheckPoint {
+        let in_phase = |phase: &str, max| CheckPoint::InPhase {
+            phase: phase.to_string(),
+            max,
+            label: text.to_string(),
+        };
         match text {
             "max" => CheckPoint::Max,
             "min" => CheckPoint::Min,
             "end" => CheckPoint::End,
-            other => CheckPoint::Event(other.to_string()),
+            other => match (other.strip_suffix(".max"), other.strip_suffix(".min")) {
+                (Some(phase), _) if !phase.is_empty() => in_phase(phase, true),
+                (_, Some(phase)) if !phase.is_empty() => in_phase(phase, false),
+                _ => CheckPoint::Event(other.to_string()),
+            },
         }
     }
     pub fn label(&self) -> &str {
@@ -86,7 +104,17 @@ impl CheckPoint {
             CheckPoint::Event(name) => name,
             CheckPoint::Max => "max",
             CheckPoint::Min => "min",
+            CheckPoint::InPhase { label, .. } => label,
             CheckPoint::End => "end",
+        }
+    }
+    /// `Some(true)` for a maximum, `Some(false)` for a minimum, `None` for a point.
+    pub fn extremum(&self) -> Option<bool> {
+        match self {
+            CheckPoint::Max => Some(true),
+            CheckPoint::Min => Some(false),
+            CheckPoint::InPhase { max, .. } => Some(*max),
+            CheckPoint::Event(_) | CheckPoint::End => None,
         }
     }
 }

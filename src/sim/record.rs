@@ -2,7 +2,7 @@
 
 use super::dynamics::{Dynamics, Forces, State, StateVector};
 use super::integrate::SolverStats;
-use crate::scenario::{EndCondition, event_names};
+use crate::scenario::{EndCondition, QuantityName, event_names};
 
 /// `angle` in (-pi, pi]: after a loop the integrated theta has gone round, the reported one
 /// has not.
@@ -48,6 +48,28 @@ impl Sample {
     /// Vertical velocity V sin(theta), m/s.
     pub fn vertical_velocity_m_s(&self) -> f64 {
         self.state.velocity_m_s * self.state.flight_path_angle_rad.sin()
+    }
+
+    /// The SI value of `quantity` in this sample.
+    pub fn quantity(&self, quantity: QuantityName) -> f64 {
+        use QuantityName::*;
+        let s = &self.state;
+        let f = &self.forces;
+        match quantity {
+            Time => self.time_s,
+            Altitude => s.altitude_m,
+            Range => s.range_m,
+            Velocity => s.velocity_m_s,
+            VerticalVelocity => self.vertical_velocity_m_s(),
+            FlightPathAngle => s.flight_path_angle_rad,
+            Mass => s.mass_kg,
+            Mach => f.mach,
+            DynamicPressure => f.dynamic_pressure_pa,
+            Thrust => f.thrust_n,
+            Drag => f.drag_n,
+            Lift => f.lift_n,
+            TotalImpulse => s.impulse_n_s,
+        }
     }
 }
 
@@ -116,6 +138,10 @@ pub struct Trajectory {
     pub phases: Vec<PhaseRecord>,
     /// Things the user should know that did not stop the run (table ranges left, ...).
     pub warnings: Vec<String>,
+    /// Interior extrema of the quantities the scenario's checks and records ask the maximum
+    /// or minimum of, each located between two steps as a root of the quantity's time
+    /// derivative (not stored as trajectory rows).
+    pub extrema: Vec<Sample>,
 }
 
 /// The altitude's oscillation within a phase: its interior extrema (where the vertical

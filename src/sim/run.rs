@@ -25,6 +25,7 @@ use crate::propulsion::{Segment, ThrustProgram};
 use crate::scenario::{EndCondition, MAX_STORED_STEPS, Phase, Scenario, event_names};
 use std::f64::consts::FRAC_PI_2;
 
+mod extrema;
 mod pad;
 
 /// Why a leg stopped.
@@ -155,6 +156,8 @@ struct Runner<'a> {
     engine: Engine<'a>,
     traj: Trajectory,
     table_warned: bool,
+    /// The quantities whose interior extrema are located ([`extrema`]).
+    extrema: Vec<(crate::scenario::QuantityName, crate::scenario::Direction)>,
 }
 
 impl<'a> Runner<'a> {
@@ -417,6 +420,11 @@ impl<'a> Runner<'a> {
                     ),
                 ));
             }
+            let located = match &stop {
+                LegStop::Located(found, _) => Some((found.time_s, found.state)),
+                _ => None,
+            };
+            self.locate_extrema(k, &leg, located, &dynamics)?;
             let n = leg.states.len();
             let last = leg.states.last().copied().unwrap_or(y);
             match stop {
@@ -576,6 +584,7 @@ pub fn simulate(sc: &Scenario) -> Result<Trajectory, Box<SimError>> {
         },
         traj: Trajectory::default(),
         table_warned: false,
+        extrema: extrema::requested(sc),
     };
     let mut state = State {
         range_m: sc.initial.range_m,

@@ -1,7 +1,7 @@
 //! Expectations of a run and audits of model quantities, with their references.
 
 use super::{Collector, resolve};
-use crate::scenario::event_names::EventNames;
+use crate::scenario::event_names::{self, EventNames};
 use crate::scenario::raw;
 use crate::scenario::{Check, CheckPoint, Measure, Record, Tolerance};
 use crate::units::{self};
@@ -88,7 +88,24 @@ fn check_point(
     events: &EventNames,
 ) -> CheckPoint {
     let point = CheckPoint::parse(&at.value);
-    if let CheckPoint::Event(name) = &point
+    if let CheckPoint::InPhase { phase, .. } = &point
+        && !events.known.contains(&event_names::phase_end(phase))
+    {
+        let phases: Vec<&str> = events
+            .known
+            .iter()
+            .filter_map(|n| n.strip_suffix(".end"))
+            .collect();
+        c.error(
+            Some(at.referenced),
+            path,
+            format!(
+                "no phase of this scenario is called '{phase}'; '<phase>.max' and \
+                 '<phase>.min' take one of: {}",
+                phases.join(", ")
+            ),
+        );
+    } else if let CheckPoint::Event(name) = &point
         && let Some(owners) = events.ambiguous.get(name)
     {
         c.error(
@@ -108,7 +125,8 @@ fn check_point(
             Some(at.referenced),
             path,
             format!(
-                "no event of this scenario is called '{name}'; events: {}, or max, min, end",
+                "no event of this scenario is called '{name}'; events: {}, or max, min, end, \
+                 <phase>.max, <phase>.min",
                 known.join(", ")
             ),
         );

@@ -1,0 +1,121 @@
+//! Interior extrema located exactly: the maxima and minima a scenario's checks and records
+//! ask for, found between two accepted steps as the root of the quantity's time derivative.
+//!
+//! For a quantity q(y) (any column of a sample), dq/dt = grad q . f(y) is taken as the
+//! central difference of q along the flow, (q(y + h f) - q(y - h f)) / (2 h), with
+//! h = [`SLOPE_STEP_S`]: its truncation error is O(h^2 q''') and its round-off about
+//! eps |q| / h, so the root in time is off by that over |q''|, some 1e-8 s for a 100 km
+//! apogee, and the extremum's value by a term of second order in it. A sign change of dq/dt
+//! between two steps (falling for a maximum, rising for a minimum) is located by
+//! [`locate_first`], with the method's own one-step interpolant, to 1e-10 s. The integration
+//! itself is not changed: the steps and the located events are the run's as before.
+
+use super::{Runner, SimError};
+use crate::scenario::{Direction, QuantityName};
+use crate::sim::dynamics::{Dynamics, StateVector};
+use crate::sim::events::crosses;
+use crate::sim::integrate::{EventFunction, Leg};
+use crate::sim::locate::locate_first;
+use crate::sim::record::Sample;
+
+/// Time step of the central difference along the flow, s.
+const SLOPE_STEP_S: f64 = 1e-3;
+
+/// The time derivative of one quantity, whose zero in `direction` is an extremum.
+struct Slope<'a> {
+    dynamics: &'a Dynamics<'a>,
+    quantity: QuantityName,
+    phase: usize,
+    direction: Direction,
+}
+
+impl EventFunction for Slope<'_> {
+    fn value(&self, t: f64, y: &StateVector) -> f64 {
+        let mut f = StateVector::zeros();
+        self.dynamics.vector_derivative(y, &mut f);
+        let q = |y: StateVector| {
+            Sample::observe(t, self.phase, &y, self.dynamics).quantity(self.quantity)
+        };
+        (q(y + f * SLOPE_STEP_S) - q(y - f * SLOPE_STEP_S)) / (2.0 * SLOPE_STEP_S)
+    }
+    fn direction(&self) -> Direction {
+        self.direction
+    }
+}
+
+/// The (quantity, direction) pairs the scenario's checks and records ask the extremum of
+/// (the direction the derivative crosses zero in: falling for a maximum).
+pub(super) fn requested(sc: &crate::scenario::Scenario) -> Vec<(QuantityName, Direction)> {
+    let checks = sc.checks.iter().filter_map(|c| match &c.measure {
+        crate::scenario::Measure::Run { quantity, at } => Some((*quantity, at)),
+        crate::scenario::Measure::Model(_) => None,
+    });
+    let records = sc.records.iter().map(|r| (r.quantity, &r.at));
+    let mut out = Vec::new();
+    for (quantity, at) in checks.chain(records) {
+        let Some(max) = at.extremum() else { continue };
+        let direction = if max {
+            Direction::Falling
+        } else {
+            Direction::Rising
+        };
+        // Time only grows: its extrema are the run's ends.
+        if quantity != QuantityName::Time && !out.contains(&(quantity, direction)) {
+            out.push((quantity, direction));
+        }
+    }
+    out
+}
+
+impl Runner<'_> {
+    /// Locate the interior extrema of phase `k`'s leg between its steps (up to `end`, the
+    /// located event the leg stopped at, when it did) and keep them in the trajectory.
+    pub(super) fn locate_extrema(
+        &mut self,
+        k: usize,
+        leg: &Leg,
+        end: Option<(f64, StateVector)>,
+        dynamics: &Dynamics<'_>,
+    ) -> Result<(), Box<SimError>> {
+        if self.extrema.is_empty() || leg.states.is_empty() {
+            return Ok(());
+        }
+        let steps = leg.states.len() - usize::from(end.is_some());
+        let mut points: Vec<(f64, StateVector)> = leg
+            .times
+            .iter()
+            .copied()
+            .zip(leg.states.iter().copied())
+            .take(steps)
+            .collect();
+        points.extend(end);
+        let phase = &self.sc.phases[k].name;
+        for &(quantity, direction) in &self.extrema {
+            let slope = Slope {
+                dynamics,
+                quantity,
+                phase: k,
+                direction,
+            };
+            let values: Vec<f64> = points.iter().map(|(t, y)| slope.value(*t, y)).collect();
+            for (i, pair) in values.windows(2).enumerate() {
+                if !crosses(pair[0], pair[1], direction) {
+                    continue;
+                }
+                let found = locate_first(
+                    &self.sc.solver,
+                    dynamics,
+                    points[i],
+                    points[i + 1],
+                    &[&slope],
+                )
+                .map_err(|f| self.leg_failure(phase, f, &points[i].1))?;
+                if let Some(found) = found {
+                    let sample = Sample::observe(found.time_s, k, &found.state, dynamics);
+                    self.traj.extrema.push(sample);
+                }
+            }
+        }
+        Ok(())
+    }
+}
