@@ -294,3 +294,50 @@ fn events_prints_a_table_of_the_runs_events() {
     assert!(!String::from_utf8_lossy(&plain.stdout).contains("events of"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `output: { interval: 1 s }`: a row every second from the integrator and one per event, the
+/// altitude of each on the closed form y = V t - g t^2 / 2.
+#[test]
+fn the_output_interval_writes_a_row_per_second_and_per_event() {
+    let dir = temp_dir("interval");
+    let reports = dir.join("reports");
+    let out = wingrange(&[
+        "run",
+        "tests/cases/output-interval.yaml",
+        "--reports",
+        reports.to_str().unwrap_or_default(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv =
+        std::fs::read_to_string(reports.join("output-interval/trajectory.csv")).unwrap_or_default();
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .take(3)
+                .map(|v| v.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    let times: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+    let g = 9.80665;
+    let (apogee, impact) = (100.0 / g, 200.0 / g);
+    let mut expected: Vec<f64> = (0..=20).map(f64::from).collect();
+    expected.insert(11, apogee);
+    expected.push(impact);
+    assert_eq!(times.len(), expected.len(), "{times:?}");
+    for (t, e) in times.iter().zip(&expected) {
+        assert!((t - e).abs() < 1e-9, "{times:?}");
+    }
+    for r in &rows {
+        let y = 100.0 * r[0] - g * r[0] * r[0] / 2.0;
+        assert!((r[2] - y).abs() < 1e-8, "t = {}: {} vs {y}", r[0], r[2]);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,4 +1,5 @@
-//! `trajectory.csv`: one row per accepted step and per event, SI columns.
+//! `trajectory.csv`: one row per accepted step and per event, or with `output.interval` one
+//! row per interval and per event; SI columns.
 
 use crate::scenario::Scenario;
 use crate::sim::{Sample, Trajectory};
@@ -38,6 +39,25 @@ pub fn values(s: &Sample) -> [f64; 12] {
     ]
 }
 
+/// The samples written: every step and event, or with `output.interval` the interval's rows
+/// and every event's, in time order (a grid row at an event's instant is the event's row).
+fn rows<'a>(sc: &Scenario, traj: &'a Trajectory) -> Vec<&'a Sample> {
+    if sc.output_interval_s.is_none() {
+        return traj.samples.iter().collect();
+    }
+    let events: Vec<&Sample> = traj.events.iter().map(|e| &e.sample).collect();
+    let at_event = |s: &Sample| {
+        events
+            .iter()
+            .any(|e| e.time_s == s.time_s && e.phase == s.phase)
+    };
+    let mut rows: Vec<&Sample> = traj.dense.iter().filter(|s| !at_event(s)).collect();
+    rows.extend(events.iter().copied());
+    // Stable: events at one instant keep the order they happened in.
+    rows.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+    rows
+}
+
 /// A CSV writer into memory, rows ended by `\n` on every platform.
 fn writer() -> csv::Writer<Vec<u8>> {
     csv::WriterBuilder::new()
@@ -52,7 +72,7 @@ pub fn trajectory_csv(sc: &Scenario, traj: &Trajectory) -> String {
     let mut out = writer();
     let mut row: Vec<String> = Vec::with_capacity(COLUMNS.len());
     let mut result = out.write_record(COLUMNS);
-    for s in &traj.samples {
+    for s in rows(sc, traj) {
         row.clear();
         row.extend(values(s).iter().map(|v| {
             if v.is_finite() {

@@ -28,6 +28,8 @@ pub struct Scenario {
     pub records: Vec<Record>,
     /// Plots the scenario declares beyond the standard ones.
     pub plots: Vec<Plot>,
+    /// Time between the rows of `trajectory.csv`, s (`None`: a row per step and event).
+    pub output_interval_s: Option<f64>,
 }
 
 #[derive(Debug, Clone)]

@@ -66,6 +66,18 @@ pub struct ScenarioFile {
     /// Runs of this scenario with fields varied by path (`wingrange run` runs the study;
     /// the scenario as written is its base). See `crate::study`.
     pub study: Option<crate::study::file::StudyFile>,
+    /// What `trajectory.csv` holds; default one row per accepted step and per event.
+    #[schemars(with = "Option<OutputFile>")]
+    pub output: Option<Spanned<OutputFile>>,
+}
+
+/// The rows of `trajectory.csv`.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct OutputFile {
+    /// One row every `interval` of time since launch (> 0), from the integrator (each row
+    /// one Runge-Kutta step from the accepted step before it), with every event's row too.
+    pub interval: Quantity<Time>,
 }
 
 /// A plot of the run: y quantities against an x quantity, each axis in a unit.

@@ -142,6 +142,9 @@ pub struct Trajectory {
     /// or minimum of, each located between two steps as a root of the quantity's time
     /// derivative (not stored as trajectory rows).
     pub extrema: Vec<Sample>,
+    /// The rows of `output.interval`, when the scenario asks for them (one every interval of
+    /// time since launch, from the integrator; see `sim::run::dense`).
+    pub dense: Vec<Sample>,
 }
 
 /// The altitude's oscillation within a phase: its interior extrema (where the vertical

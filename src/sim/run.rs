@@ -25,6 +25,7 @@ use crate::propulsion::{Segment, ThrustProgram};
 use crate::scenario::{EndCondition, MAX_STORED_STEPS, Phase, Scenario, event_names};
 use std::f64::consts::FRAC_PI_2;
 
+mod dense;
 mod extrema;
 mod pad;
 
@@ -425,6 +426,7 @@ impl<'a> Runner<'a> {
                 _ => None,
             };
             self.locate_extrema(k, &leg, located, &dynamics)?;
+            self.dense_output(k, &leg, located, &dynamics)?;
             let n = leg.states.len();
             let last = leg.states.last().copied().unwrap_or(y);
             match stop {

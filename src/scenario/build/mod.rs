@@ -262,6 +262,15 @@ fn build(
     let checks = build_checks(&mut c, raw.expect, raw.audit, &event_names);
     let records = build_records(&mut c, raw.record, &event_names);
     let plots = build_plots(&mut c, raw.plots);
+    let output_interval_s = raw.output.as_ref().map(|o| {
+        positive(
+            &mut c,
+            &o.value.interval,
+            Some(o.referenced),
+            "output.interval",
+        );
+        o.value.interval.si
+    });
     errors.extend(std::mem::take(&mut c.found));
     let scenario = match (vehicle, program) {
         (Some(vehicle), Some(program)) if errors.is_empty() => Scenario {
@@ -278,6 +287,7 @@ fn build(
             checks,
             records,
             plots,
+            output_interval_s,
         },
         _ => {
             return Err(InputError {
