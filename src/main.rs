@@ -488,18 +488,18 @@ fn check(files: &[PathBuf], options: &scenario::LoadOptions, set: &[Override]) -
         match load_with_overrides(f, options, set) {
             Ok(sc) => match study::load(f, options) {
                 Ok(Some(s)) => out.line(&format!(
-                    "ok: {} ({} phases, {} checks; study {}: {} members)",
+                    "ok: {} ({}, {}; study {}: {} members)",
                     f.display(),
-                    sc.phases.len(),
-                    sc.checks.len(),
+                    text::counted(sc.phases.len(), "phase"),
+                    text::counted(sc.checks.len(), "check"),
                     text::escape_controls(&s.name),
                     s.members
                 )),
                 Ok(None) => out.line(&format!(
-                    "ok: {} ({} phases, {} checks)",
+                    "ok: {} ({}, {})",
                     f.display(),
-                    sc.phases.len(),
-                    sc.checks.len()
+                    text::counted(sc.phases.len(), "phase"),
+                    text::counted(sc.checks.len(), "check")
                 )),
                 Err(e) => {
                     say!("{e}");

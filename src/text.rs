@@ -63,6 +63,15 @@ pub fn message(text: &str) -> String {
     bounded(&escaped, MAX_MESSAGE_CHARS)
 }
 
+/// `1 phase`, `2 phases`: `n` and the noun, plural unless `n` is 1.
+pub fn counted(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
 /// Levenshtein distance between `a` and `b` (by characters), for "did you mean" hints.
 pub fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();

@@ -98,14 +98,18 @@ pub const UNITS: &[(&str, f64, Dimension)] = &[
     ("h", 3600.0, T),
     ("kg", 1.0, M),
     ("g", 1e-3, M),
+    ("t", 1000.0, M),
     ("lb", LB_KG, M),
     ("slug", LBF_N / FT_M, M),
     ("N", 1.0, FORCE),
     ("kN", 1000.0, FORCE),
+    ("MN", 1e6, FORCE),
     ("lbf", LBF_N, FORCE),
     ("kgf", STANDARD_GRAVITY, FORCE),
     ("Pa", 1.0, PRESSURE),
     ("kPa", 1000.0, PRESSURE),
+    ("MPa", 1e6, PRESSURE),
+    ("bar", 1e5, PRESSURE),
     ("psi", LBF_N / (IN_M * IN_M), PRESSURE),
     ("atm", 101_325.0, PRESSURE),
     ("deg", std::f64::consts::PI / 180.0, A),
@@ -179,7 +183,8 @@ pub fn parse_unit(text: &str) -> Result<Unit, String> {
         };
         let Some(&(_, factor, dimension)) = UNITS.iter().find(|u| u.0 == symbol) else {
             return Err(format!(
-                "unknown unit '{symbol}' (known units: {})",
+                "unknown unit '{symbol}'{} (known units: {})",
+                did_you_mean(symbol),
                 UNITS.iter().map(|u| u.0).collect::<Vec<_>>().join(", ")
             ));
         };
@@ -204,6 +209,28 @@ pub fn parse_unit(text: &str) -> Result<Unit, String> {
         return Err("no unit".to_string());
     }
     Ok(unit)
+}
+
+/// A suggestion for an unknown unit symbol: `m2` is `m^2` (a power without `^`), else the
+/// known symbols one edit away (`lbs` -> `lb` or `lbf`); empty when there is none.
+fn did_you_mean(symbol: &str) -> String {
+    let digits = symbol.trim_start_matches(|c: char| !c.is_ascii_digit());
+    let stem = &symbol[..symbol.len() - digits.len()];
+    if !digits.is_empty()
+        && digits.chars().all(|c| c.is_ascii_digit())
+        && UNITS.iter().any(|u| u.0 == stem)
+    {
+        return format!("; did you mean '{stem}^{digits}'?");
+    }
+    let near = UNITS
+        .iter()
+        .map(|u| u.0)
+        .filter(|u| crate::text::edit_distance(u, symbol) == 1 && symbol.len() > 1)
+        .collect::<Vec<_>>();
+    match near.as_slice() {
+        [] => String::new(),
+        some => format!("; did you mean '{}'?", some.join("' or '")),
+    }
 }
 
 /// Split `"35 ft"` into its finite number and unit text.
@@ -249,8 +276,16 @@ pub fn parse_dimensioned(text: &str, expected: Dimension) -> Result<(f64, String
     }
     let unit = parse_unit(unit_text)?;
     if unit.dimension != expected {
+        // `g` is the gram: an acceleration written in g's (or g0) is read as a mass.
+        let gram = unit_text.split(['/', '*', ' ']).any(|u| u == "g")
+            && expected == Dimension::new(1, 0, -2, 0);
+        let hint = if gram {
+            " ('g' is the gram; write the acceleration in m/s^2 or ft/s^2: 1 g0 = 9.80665 m/s^2)"
+        } else {
+            ""
+        };
         return Err(format!(
-            "'{}' is {}, expected {}, e.g. '{}'",
+            "'{}' is {}, expected {}, e.g. '{}'{hint}",
             text.trim(),
             unit.dimension.describe(),
             expected.describe(),
@@ -606,6 +641,24 @@ mod tests {
             Ok(q) => q.si,
             Err(e) => panic!("{text}: {e}"),
         }
+    }
+
+    #[test]
+    fn metric_units_users_write() {
+        assert_eq!(si::<Pressure>("1 bar"), 1e5);
+        assert_eq!(si::<Pressure>("2 MPa"), 2e6);
+        assert_eq!(si::<Force>("0.27 MN"), 270_000.0);
+        assert_eq!(si::<Mass>("12.8 t"), 12_800.0);
+        let m2 = Quantity::<Area>::parse("0.5 m2").err().unwrap_or_default();
+        assert!(m2.contains("did you mean 'm^2'?"), "{m2}");
+        let lbs = Quantity::<Mass>::parse("5 lbs").err().unwrap_or_default();
+        assert!(lbs.contains("did you mean 'lb' or 'lbf'?"), "{lbs}");
+        let gram = Quantity::<Acceleration>::parse("1 g")
+            .err()
+            .unwrap_or_default();
+        assert!(gram.contains("'g' is the gram"), "{gram}");
+        let mass = Quantity::<Mass>::parse("1 g");
+        assert!(mass.is_ok());
     }
 
     #[test]

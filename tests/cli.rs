@@ -341,3 +341,34 @@ fn the_output_interval_writes_a_row_per_second_and_per_event() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `check` counts in words that agree with the number: `2 phases, 1 check`.
+#[test]
+fn check_pluralises_its_counts() {
+    let out = wingrange(&["check", "tests/cases/record-only.yaml"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    assert!(stdout.contains("(2 phases, 0 checks)"), "{stdout}");
+    let dir = temp_dir("plural");
+    let _ = std::fs::create_dir_all(&dir);
+    let file = dir.join("one.yaml");
+    let text = std::fs::read_to_string("tests/cases/record-only.yaml").unwrap_or_default();
+    let one = text.replace(
+        "  - { name: down, guidance: vertical, until: [ impact ] }\n",
+        "",
+    ) + "expect:\n  - { id: t, quantity: time, at: apogee, reference: 10.2 s, tolerance: 1 %, source: closed form }\n";
+    let one = one.replace("at: impact }", "at: apogee }");
+    assert!(std::fs::write(&file, one).is_ok());
+    let out = wingrange(&[
+        "check",
+        "--allow-outside-tree",
+        file.to_str().unwrap_or_default(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout.contains("(1 phase, 1 check)"),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

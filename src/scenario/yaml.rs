@@ -140,6 +140,10 @@ fn message_of(e: &serde_saphyr::Error) -> String {
     if let Some(plain) = plain_message(&message) {
         return plain;
     }
+    if message.starts_with("tabs disallowed") {
+        return "a tab indents this line, and YAML indents with spaces only: indent with spaces"
+            .into();
+    }
     if message == "expected sequence start" {
         return "expected a list here, e.g. [ ... ] or lines starting with '- '".into();
     }
