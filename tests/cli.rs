@@ -372,3 +372,52 @@ fn check_pluralises_its_counts() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A scenario outside the folder wingrange runs in (`check ../proj/x.yaml`) has its includes
+/// resolved beside it and confined to its own folder: its own vehicle file loads, a file
+/// above its folder is still refused, and a typo in a name gets the file meant.
+#[test]
+fn includes_resolve_from_the_scenario_files_folder_wherever_wingrange_runs() {
+    let dir = temp_dir("elsewhere");
+    let (proj, other) = (dir.join("proj"), dir.join("other"));
+    let vehicle = "name: ball\nbody: { length: 1 m, diameter: 0.1 m }\nmass: { structure: 1 kg, propellant: 0 kg }\naerodynamics: { reference_area: 0.01 m^2 }\n";
+    let scenario = |include: &str| {
+        format!(
+            "vehicle: {include}\natmosphere: vacuum\ninitial: {{ velocity: 100 m/s }}\nphases:\n  - {{ name: up, guidance: vertical, until: [ apogee ] }}\nrecord:\n  - {{ quantity: time, at: apogee }}\n"
+        )
+    };
+    for (file, text) in [
+        (proj.join("vehicles/ball.yaml"), vehicle.to_string()),
+        (dir.join("above.yaml"), vehicle.to_string()),
+        (proj.join("x.yaml"), scenario("vehicles/ball.yaml")),
+        (proj.join("up.yaml"), scenario("../above.yaml")),
+        (proj.join("typo.yaml"), scenario("vehicles/bal.yaml")),
+    ] {
+        let _ = std::fs::create_dir_all(file.parent().unwrap_or(&dir));
+        assert!(std::fs::write(&file, text).is_ok());
+    }
+    let _ = std::fs::create_dir_all(&other);
+    let check = |file: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_wingrange"))
+            .args(["check", file])
+            .current_dir(&other)
+            .output()
+            .unwrap_or_else(|e| panic!("cannot run wingrange: {e}"));
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let (code, stderr) = check("../proj/x.yaml");
+    assert_eq!(code, Some(0), "{stderr}");
+    let (code, stderr) = check("../proj/up.yaml");
+    assert_eq!(code, Some(2));
+    assert!(stderr.contains("is outside the scenario tree"), "{stderr}");
+    let (code, stderr) = check("../proj/typo.yaml");
+    assert_eq!(code, Some(2));
+    assert!(
+        stderr.contains("did you mean '../proj/vehicles/ball.yaml'?"),
+        "{stderr}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

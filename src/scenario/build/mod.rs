@@ -107,6 +107,21 @@ pub fn load_str(file: &Path, text: &str) -> Result<Scenario, InputError> {
     )
 }
 
+/// The folder `file`'s includes must stay in: the options' tree (the folder wingrange runs
+/// in), or, for a scenario file outside it (`wingrange check ../x.yaml`), the scenario file's
+/// own folder, so that a file's includes beside or below it resolve wherever it is run from.
+fn tree_for(file: &Path, options: &LoadOptions) -> Option<PathBuf> {
+    let tree = options.tree.clone()?;
+    let folder = file
+        .canonicalize()
+        .ok()
+        .and_then(|f| f.parent().map(Path::to_path_buf));
+    match folder {
+        Some(folder) if !folder.starts_with(&tree) => Some(folder),
+        _ => Some(tree),
+    }
+}
+
 /// A file named by `name` (relative to the directory of `from`), with a diagnostic if absent.
 fn resolve(
     c: &mut Collector,
@@ -125,7 +140,8 @@ fn resolve(
                     Some(at),
                     path,
                     format!(
-                        "'{}' is outside the scenario tree {} (the folder wingrange runs in): \
+                        "'{}' is outside the scenario tree {} (the folder wingrange runs in, \
+                         or the scenario file's own folder when it lies outside that): \
                          included files must stay inside it unless you pass \
                          --allow-outside-tree",
                         real.display(),
@@ -140,9 +156,40 @@ fn resolve(
         c.error(
             Some(at),
             path,
-            format!("file '{}' does not exist", target.display()),
+            format!(
+                "file '{}' does not exist (resolved from the folder of {}){}",
+                target.display(),
+                from.display(),
+                near_file(&target)
+            ),
         );
         None
+    }
+}
+
+/// `; did you mean '<file>'?` for the files beside `target` whose name is at most two edits
+/// from its name (a typo in an include), or nothing.
+fn near_file(target: &Path) -> String {
+    let (Some(dir), Some(name)) = (target.parent(), target.file_name()) else {
+        return String::new();
+    };
+    let name = name.to_string_lossy();
+    let Ok(entries) = std::fs::read_dir(if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        dir
+    }) else {
+        return String::new();
+    };
+    let mut near: Vec<String> = entries
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|other| crate::text::edit_distance(other, &name) <= 2)
+        .collect();
+    near.sort();
+    match near.first() {
+        Some(other) => format!("; did you mean '{}'?", dir.join(other).display()),
+        None => String::new(),
     }
 }
 
@@ -173,7 +220,7 @@ fn build(
     edit: Edit<'_>,
 ) -> Result<Scenario, InputError> {
     let mut c = Collector::new(file);
-    c.tree = options.tree.clone();
+    c.tree = tree_for(file, options);
     let mut errors = Vec::new();
     let vehicle = match include(&mut c, file, raw.vehicle, "vehicle", edit) {
         Ok(Some((v, vfile))) => match build_vehicle(&vfile, prefix_for(file, &vfile, "vehicle"), v)
