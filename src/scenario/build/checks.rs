@@ -112,8 +112,13 @@ fn check_point(
             Some(at.referenced),
             path,
             format!(
-                "'{name}' is ambiguous: it can name the events of {}; write '<phase>.end' or '<phase>.<condition>' for one of them (or rename the segment)",
-                owners.join(" and ")
+                "'{name}' is ambiguous: it can name the events of {}; write '<phase>.end' or '<phase>.<condition>' for one of them{}",
+                owners.join(" and "),
+                if owners.iter().any(|o| o.starts_with("segment ")) {
+                    " (or rename the segment)"
+                } else {
+                    ""
+                }
             ),
         );
     } else if let CheckPoint::Event(name) = &point

@@ -72,14 +72,7 @@ pub(super) fn build_program(
         if let Some(total) = vehicle_propellant_kg
             && burnt > total * (1.0 + 1e-12)
         {
-            c.error(
-                Some(s.burn_rate.referenced),
-                &path,
-                format!(
-                    "the segments burn {:.6} kg by the end of this one, more than the vehicle's {:.6} kg of propellant",
-                    burnt, total
-                ),
-            );
+            over_burn(&mut c, &s, &path, (burnt, total, propellant));
         }
         let law = build_law(&mut c, &s.thrust, &path, s.burn_rate.referenced);
         let duration = if rate > 0.0 { propellant / rate } else { 0.0 };
@@ -122,6 +115,47 @@ pub(super) fn build_program(
         segments,
     };
     c.finish(program)
+}
+
+/// The error of a segment that burns past the vehicle's propellant: at its `duration` or
+/// `propellant` field, with the numbers and the value that would fit.
+fn over_burn(
+    c: &mut Collector,
+    s: &raw::SegmentFile,
+    path: &str,
+    (burnt, total, propellant): (f64, f64, f64),
+) {
+    use crate::units::significant;
+    let fits = (propellant - (burnt - total)).max(0.0);
+    let rate = s.burn_rate.value.si;
+    let (at, field, fix) = match (&s.duration, &s.propellant) {
+        (Some(d), _) => (
+            d.referenced,
+            "duration",
+            format!("`duration: {} s`", significant(fits / rate, 6)),
+        ),
+        (None, Some(m)) => (
+            m.referenced,
+            "propellant",
+            format!("`propellant: {} kg`", significant(fits, 6)),
+        ),
+        (None, None) => (s.burn_rate.referenced, "burn_rate", String::new()),
+    };
+    let suggestion = if fix.is_empty() {
+        String::new()
+    } else {
+        format!(": {fix} burns what is left, or give the vehicle more propellant")
+    };
+    c.error(
+        Some(at),
+        &format!("{path}.{field}"),
+        format!(
+            "the segments burn {} kg by the end of this one, more than the vehicle's {} kg of \
+             propellant{suggestion}",
+            significant(burnt, 9),
+            significant(total, 9)
+        ),
+    );
 }
 
 fn build_law(c: &mut Collector, law: &raw::ThrustLawFile, path: &str, at: Location) -> ThrustLaw {
