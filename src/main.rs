@@ -154,13 +154,13 @@ struct InspectArgs {
     #[arg(long, value_enum)]
     atmosphere: Option<AtmosphereArg>,
     /// Mach numbers, start:end:step, or `0..10 step 0.5`.
-    #[arg(long, default_value = "0:10:0.5")]
+    #[arg(long, default_value = "0:10:0.5", allow_hyphen_values = true)]
     mach: String,
-    /// Wing incidences, deg, comma-separated.
-    #[arg(long, default_value = "0")]
+    /// Wing incidences, deg, comma-separated (negative ones too: `--alpha -4,0,4`).
+    #[arg(long, default_value = "0", allow_hyphen_values = true)]
     alpha: String,
     /// Altitudes, m, start:end:step; or with units, `0 ft..40000 ft step 2000 ft`.
-    #[arg(long, default_value = "0:100000:5000")]
+    #[arg(long, default_value = "0:100000:5000", allow_hyphen_values = true)]
     altitude: String,
     #[arg(long, value_enum, default_value = "table")]
     format: Format,

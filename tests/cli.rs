@@ -421,3 +421,22 @@ fn includes_resolve_from_the_scenario_files_folder_wherever_wingrange_runs() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Negative values in `inspect`'s range options need no `=`: `--alpha -4,0,4`.
+#[test]
+fn inspect_takes_negative_values_without_an_equals_sign() {
+    let out = wingrange(&[
+        "inspect",
+        "lift",
+        "--vehicle",
+        "scenarios/vehicles/config-b.yaml",
+        "--mach",
+        "2",
+        "--alpha",
+        "-4,0,4",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("-4"), "{stdout}");
+}
