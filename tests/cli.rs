@@ -242,3 +242,201 @@ fn records_print_their_numbers_without_a_reference() {
     assert!(summary.is_ok_and(|s| s.contains("\"records\"") && s.contains("\"unit\": \"ft\"")));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `--events`: a table of each run's events with their time, altitude, velocity, Mach and
+/// mass, after the checks and records.
+#[test]
+fn events_prints_a_table_of_the_runs_events() {
+    let dir = temp_dir("events");
+    let reports = dir.join("reports");
+    let out = wingrange(&[
+        "run",
+        "tests/cases/record-only.yaml",
+        "--events",
+        "--reports",
+        reports.to_str().unwrap_or_default(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    let lines: Vec<&str> = stdout.lines().collect();
+    let header = lines
+        .iter()
+        .position(|l| l.starts_with("events of record-only:"))
+        .unwrap_or_else(|| panic!("no events table: {stdout}"));
+    let columns = lines[header + 1];
+    for word in [
+        "event",
+        "phase",
+        "time s",
+        "altitude m",
+        "velocity m/s",
+        "Mach",
+        "mass kg",
+    ] {
+        assert!(columns.contains(word), "{columns}");
+    }
+    let rows: Vec<Vec<&str>> = lines[header + 2..]
+        .iter()
+        .take_while(|l| l.starts_with("  "))
+        .map(|l| l.split_whitespace().collect())
+        .collect();
+    let names: Vec<&str> = rows.iter().map(|r| r[0]).collect();
+    assert_eq!(names, ["launch", "apogee", "impact"], "{stdout}");
+    // Apogee of 100 m/s straight up in vacuum: t = V / g = 10.1972 s, y = V^2 / (2 g) = 509.86 m.
+    assert_eq!(&rows[1][1..4], ["up", "10.1972", "509.86"], "{stdout}");
+    // Without --events no table.
+    let plain = wingrange(&[
+        "run",
+        "tests/cases/record-only.yaml",
+        "--reports",
+        reports.to_str().unwrap_or_default(),
+    ]);
+    assert!(!String::from_utf8_lossy(&plain.stdout).contains("events of"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `output: { interval: 1 s }`: a row every second from the integrator and one per event, the
+/// altitude of each on the closed form y = V t - g t^2 / 2.
+#[test]
+fn the_output_interval_writes_a_row_per_second_and_per_event() {
+    let dir = temp_dir("interval");
+    let reports = dir.join("reports");
+    let out = wingrange(&[
+        "run",
+        "tests/cases/output-interval.yaml",
+        "--reports",
+        reports.to_str().unwrap_or_default(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv =
+        std::fs::read_to_string(reports.join("output-interval/trajectory.csv")).unwrap_or_default();
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .take(3)
+                .map(|v| v.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    let times: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+    let g = 9.80665;
+    let (apogee, impact) = (100.0 / g, 200.0 / g);
+    let mut expected: Vec<f64> = (0..=20).map(f64::from).collect();
+    expected.insert(11, apogee);
+    expected.push(impact);
+    assert_eq!(times.len(), expected.len(), "{times:?}");
+    for (t, e) in times.iter().zip(&expected) {
+        assert!((t - e).abs() < 1e-9, "{times:?}");
+    }
+    for r in &rows {
+        let y = 100.0 * r[0] - g * r[0] * r[0] / 2.0;
+        assert!((r[2] - y).abs() < 1e-8, "t = {}: {} vs {y}", r[0], r[2]);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `check` counts in words that agree with the number: `2 phases, 1 check`.
+#[test]
+fn check_pluralises_its_counts() {
+    let out = wingrange(&["check", "tests/cases/record-only.yaml"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    assert!(stdout.contains("(2 phases, 0 checks)"), "{stdout}");
+    let dir = temp_dir("plural");
+    let _ = std::fs::create_dir_all(&dir);
+    let file = dir.join("one.yaml");
+    let text = std::fs::read_to_string("tests/cases/record-only.yaml").unwrap_or_default();
+    let one = text.replace(
+        "  - { name: down, guidance: vertical, until: [ impact ] }\n",
+        "",
+    ) + "expect:\n  - { id: t, quantity: time, at: apogee, reference: 10.2 s, tolerance: 1 %, source: closed form }\n";
+    let one = one.replace("at: impact }", "at: apogee }");
+    assert!(std::fs::write(&file, one).is_ok());
+    let out = wingrange(&[
+        "check",
+        "--allow-outside-tree",
+        file.to_str().unwrap_or_default(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout.contains("(1 phase, 1 check)"),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A scenario outside the folder wingrange runs in (`check ../proj/x.yaml`) has its includes
+/// resolved beside it and confined to its own folder: its own vehicle file loads, a file
+/// above its folder is still refused, and a typo in a name gets the file meant.
+#[test]
+fn includes_resolve_from_the_scenario_files_folder_wherever_wingrange_runs() {
+    let dir = temp_dir("elsewhere");
+    let (proj, other) = (dir.join("proj"), dir.join("other"));
+    let vehicle = "name: ball\nbody: { length: 1 m, diameter: 0.1 m }\nmass: { structure: 1 kg, propellant: 0 kg }\naerodynamics: { reference_area: 0.01 m^2 }\n";
+    let scenario = |include: &str| {
+        format!(
+            "vehicle: {include}\natmosphere: vacuum\ninitial: {{ velocity: 100 m/s }}\nphases:\n  - {{ name: up, guidance: vertical, until: [ apogee ] }}\nrecord:\n  - {{ quantity: time, at: apogee }}\n"
+        )
+    };
+    for (file, text) in [
+        (proj.join("vehicles/ball.yaml"), vehicle.to_string()),
+        (dir.join("above.yaml"), vehicle.to_string()),
+        (proj.join("x.yaml"), scenario("vehicles/ball.yaml")),
+        (proj.join("up.yaml"), scenario("../above.yaml")),
+        (proj.join("typo.yaml"), scenario("vehicles/bal.yaml")),
+    ] {
+        let _ = std::fs::create_dir_all(file.parent().unwrap_or(&dir));
+        assert!(std::fs::write(&file, text).is_ok());
+    }
+    let _ = std::fs::create_dir_all(&other);
+    let check = |file: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_wingrange"))
+            .args(["check", file])
+            .current_dir(&other)
+            .output()
+            .unwrap_or_else(|e| panic!("cannot run wingrange: {e}"));
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let (code, stderr) = check("../proj/x.yaml");
+    assert_eq!(code, Some(0), "{stderr}");
+    let (code, stderr) = check("../proj/up.yaml");
+    assert_eq!(code, Some(2));
+    assert!(stderr.contains("is outside the scenario tree"), "{stderr}");
+    let (code, stderr) = check("../proj/typo.yaml");
+    assert_eq!(code, Some(2));
+    assert!(
+        stderr.contains("did you mean '../proj/vehicles/ball.yaml'?"),
+        "{stderr}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Negative values in `inspect`'s range options need no `=`: `--alpha -4,0,4`.
+#[test]
+fn inspect_takes_negative_values_without_an_equals_sign() {
+    let out = wingrange(&[
+        "inspect",
+        "lift",
+        "--vehicle",
+        "scenarios/vehicles/config-b.yaml",
+        "--mach",
+        "2",
+        "--alpha",
+        "-4,0,4",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("-4"), "{stdout}");
+}

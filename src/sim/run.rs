@@ -25,6 +25,10 @@ use crate::propulsion::{Segment, ThrustProgram};
 use crate::scenario::{EndCondition, MAX_STORED_STEPS, Phase, PitchOver, Scenario, event_names};
 use std::f64::consts::FRAC_PI_2;
 
+mod dense;
+mod extrema;
+mod pad;
+
 /// Why a leg stopped.
 enum LegStop {
     /// At the leg's planned end time.
@@ -166,6 +170,8 @@ struct Runner<'a> {
     table_warned: bool,
     /// The schedule of the phase being flown, if its law reads one.
     schedule: Option<PhaseSchedule<'a>>,
+    /// The quantities whose interior extrema are located ([`extrema`]).
+    extrema: Vec<(crate::scenario::QuantityName, crate::scenario::Direction)>,
 }
 
 /// A phase's finite pitch-over while it is being flown: its settings and its turning mode.
@@ -422,6 +428,8 @@ impl<'a> Runner<'a> {
         let start = t;
         let state = self.stage(k, t, state)?;
         let state = enter(phase, state).map_err(|r| self.fail(&phase.name, t, state, r))?;
+        let (t_liftoff, state) = self.hold_on_pad(k, t, state)?;
+        t = t_liftoff;
         let mut y = self.scaling.to_vector(&state);
         self.schedule = phase.guidance.schedule().map(|schedule| PhaseSchedule {
             schedule,
@@ -456,6 +464,12 @@ impl<'a> Runner<'a> {
                     ),
                 ));
             }
+            let located = match &stop {
+                LegStop::Located(found, _) => Some((found.time_s, found.state)),
+                _ => None,
+            };
+            self.locate_extrema(k, &leg, located, &dynamics)?;
+            self.dense_output(k, &leg, located, &dynamics)?;
             let n = leg.states.len();
             let last = leg.states.last().copied().unwrap_or(y);
             match stop {
@@ -629,6 +643,7 @@ pub fn simulate(sc: &Scenario) -> Result<Trajectory, Box<SimError>> {
         traj: Trajectory::default(),
         table_warned: false,
         schedule: None,
+        extrema: extrema::requested(sc),
     };
     let mut state = State {
         range_m: sc.initial.range_m,

@@ -1,7 +1,7 @@
 //! Expectations of a run and audits of model quantities, with their references.
 
 use super::{Collector, resolve};
-use crate::scenario::event_names::EventNames;
+use crate::scenario::event_names::{self, EventNames};
 use crate::scenario::raw;
 use crate::scenario::{Check, CheckPoint, Measure, Record, Tolerance};
 use crate::units::{self};
@@ -88,15 +88,37 @@ fn check_point(
     events: &EventNames,
 ) -> CheckPoint {
     let point = CheckPoint::parse(&at.value);
-    if let CheckPoint::Event(name) = &point
+    if let CheckPoint::InPhase { phase, .. } = &point
+        && !events.known.contains(&event_names::phase_end(phase))
+    {
+        let phases: Vec<&str> = events
+            .known
+            .iter()
+            .filter_map(|n| n.strip_suffix(".end"))
+            .collect();
+        c.error(
+            Some(at.referenced),
+            path,
+            format!(
+                "no phase of this scenario is called '{phase}'; '<phase>.max' and \
+                 '<phase>.min' take one of: {}",
+                phases.join(", ")
+            ),
+        );
+    } else if let CheckPoint::Event(name) = &point
         && let Some(owners) = events.ambiguous.get(name)
     {
         c.error(
             Some(at.referenced),
             path,
             format!(
-                "'{name}' is ambiguous: it can name the events of {}; write '<phase>.end' or '<phase>.<condition>' for one of them (or rename the segment)",
-                owners.join(" and ")
+                "'{name}' is ambiguous: it can name the events of {}; write '<phase>.end' or '<phase>.<condition>' for one of them{}",
+                owners.join(" and "),
+                if owners.iter().any(|o| o.starts_with("segment ")) {
+                    " (or rename the segment)"
+                } else {
+                    ""
+                }
             ),
         );
     } else if let CheckPoint::Event(name) = &point
@@ -108,7 +130,8 @@ fn check_point(
             Some(at.referenced),
             path,
             format!(
-                "no event of this scenario is called '{name}'; events: {}, or max, min, end",
+                "no event of this scenario is called '{name}'; events: {}, or max, min, end, \
+                 <phase>.max, <phase>.min",
                 known.join(", ")
             ),
         );

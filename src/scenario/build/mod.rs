@@ -108,6 +108,21 @@ pub fn load_str(file: &Path, text: &str) -> Result<Scenario, InputError> {
     )
 }
 
+/// The folder `file`'s includes must stay in: the options' tree (the folder wingrange runs
+/// in), or, for a scenario file outside it (`wingrange check ../x.yaml`), the scenario file's
+/// own folder, so that a file's includes beside or below it resolve wherever it is run from.
+fn tree_for(file: &Path, options: &LoadOptions) -> Option<PathBuf> {
+    let tree = options.tree.clone()?;
+    let folder = file
+        .canonicalize()
+        .ok()
+        .and_then(|f| f.parent().map(Path::to_path_buf));
+    match folder {
+        Some(folder) if !folder.starts_with(&tree) => Some(folder),
+        _ => Some(tree),
+    }
+}
+
 /// A file named by `name` (relative to the directory of `from`), with a diagnostic if absent.
 fn resolve(
     c: &mut Collector,
@@ -126,7 +141,8 @@ fn resolve(
                     Some(at),
                     path,
                     format!(
-                        "'{}' is outside the scenario tree {} (the folder wingrange runs in): \
+                        "'{}' is outside the scenario tree {} (the folder wingrange runs in, \
+                         or the scenario file's own folder when it lies outside that): \
                          included files must stay inside it unless you pass \
                          --allow-outside-tree",
                         real.display(),
@@ -141,9 +157,40 @@ fn resolve(
         c.error(
             Some(at),
             path,
-            format!("file '{}' does not exist", target.display()),
+            format!(
+                "file '{}' does not exist (resolved from the folder of {}){}",
+                target.display(),
+                from.display(),
+                near_file(&target)
+            ),
         );
         None
+    }
+}
+
+/// `; did you mean '<file>'?` for the files beside `target` whose name is at most two edits
+/// from its name (a typo in an include), or nothing.
+fn near_file(target: &Path) -> String {
+    let (Some(dir), Some(name)) = (target.parent(), target.file_name()) else {
+        return String::new();
+    };
+    let name = name.to_string_lossy();
+    let Ok(entries) = std::fs::read_dir(if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        dir
+    }) else {
+        return String::new();
+    };
+    let mut near: Vec<String> = entries
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|other| crate::text::edit_distance(other, &name) <= 2)
+        .collect();
+    near.sort();
+    match near.first() {
+        Some(other) => format!("; did you mean '{}'?", dir.join(other).display()),
+        None => String::new(),
     }
 }
 
@@ -174,7 +221,7 @@ fn build(
     edit: Edit<'_>,
 ) -> Result<Scenario, InputError> {
     let mut c = Collector::new(file);
-    c.tree = options.tree.clone();
+    c.tree = tree_for(file, options);
     let mut errors = Vec::new();
     let vehicle = match include(&mut c, file, raw.vehicle, "vehicle", edit) {
         Ok(Some((v, vfile))) => match build_vehicle(&vfile, prefix_for(file, &vfile, "vehicle"), v)
@@ -253,11 +300,25 @@ fn build(
             format!("'{name}' cannot name a report folder: use letters, digits, '-', '_', '.'"),
         );
     }
-    let event_names = possible_event_names(&phases, program.as_ref());
+    let mut event_names = possible_event_names(&phases, program.as_ref());
+    if let Some(first) = phases.first().filter(|p| starts_on_pad(&initial, p)) {
+        use super::event_names::{LIFTOFF, in_phase};
+        event_names.known.insert(LIFTOFF.to_string());
+        event_names.known.insert(in_phase(&first.name, LIFTOFF));
+    }
     let audit_places: Vec<Location> = raw.audit.iter().map(|a| a.model.referenced).collect();
     let checks = build_checks(&mut c, raw.expect, raw.audit, &event_names);
     let records = build_records(&mut c, raw.record, &event_names);
     let plots = build_plots(&mut c, raw.plots);
+    let output_interval_s = raw.output.as_ref().map(|o| {
+        positive(
+            &mut c,
+            &o.value.interval,
+            Some(o.referenced),
+            "output.interval",
+        );
+        o.value.interval.si
+    });
     errors.extend(std::mem::take(&mut c.found));
     let scenario = match (vehicle, program) {
         (Some(vehicle), Some(program)) if errors.is_empty() => Scenario {
@@ -274,6 +335,7 @@ fn build(
             checks,
             records,
             plots,
+            output_interval_s,
         },
         _ => {
             return Err(InputError {
@@ -294,6 +356,12 @@ fn build(
         }
     }
     c.finish(scenario)
+}
+
+/// Whether the flight starts on the pad (at rest on the surface, flown vertically): it then
+/// holds there until its thrust exceeds its weight, and records `liftoff`.
+fn starts_on_pad(initial: &super::model::InitialState, first: &super::model::Phase) -> bool {
+    initial.velocity_m_s == 0.0 && initial.altitude_m <= 0.0 && first.guidance.is_vertical()
 }
 
 /// A number to check, with the text to show it by (a quantity in the unit it was written in).
