@@ -61,3 +61,63 @@ fn peer_dropped_sphere(bencher: divan::Bencher) {
     let sc = load(Path::new("bench/peer/dropped-sphere.yaml")).unwrap_or_else(|e| panic!("{e}"));
     bencher.bench_local(|| simulate(black_box(&sc)).map(|t| t.samples.len()));
 }
+
+/// Trajectory of the vertical A, Case III scenario, with its report's inputs.
+fn a_case_iii() -> (wingrange::scenario::Scenario, wingrange::sim::Trajectory) {
+    let sc = load(Path::new("scenarios/thesis/vertical-a-case-iii.yaml"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let traj = simulate(&sc).unwrap_or_else(|e| panic!("{e}"));
+    (sc, traj)
+}
+
+/// A scenario report's contents (summary, trajectory CSV, the run's PNG and SVG plots)
+/// computed in memory: the compute part of writing a report, without I/O.
+#[divan::bench(sample_count = 10)]
+fn scenario_report_compute(bencher: divan::Bencher) {
+    use wingrange::report::{csv, figures, summary};
+    let (sc, traj) = a_case_iii();
+    bencher.bench_local(|| {
+        let json = summary::summary_json(&sc, &traj, &[], None).to_string();
+        let csv = csv::trajectory_csv(&sc, &traj);
+        let caption = figures::scenario::caption(&sc);
+        let plots: usize = figures::scenario::charts(&sc.name, &caption, &traj)
+            .iter()
+            .map(|c| figures::rendered(c).map_or(0, |r| r[0].1.len() + r[1].1.len()))
+            .sum();
+        json.len() + csv.len() + plots
+    });
+}
+
+/// Ten report folders written to disk (under `target/`), each file flushed as it is written
+/// (`batched = false`) or all flushed once at the end (`batched = true`, what a run does).
+/// The difference to ten `scenario_report_compute` is the I/O.
+#[divan::bench(sample_count = 10, args = [false, true])]
+fn ten_scenario_reports_written(bencher: divan::Bencher, batched: bool) {
+    let (sc, traj) = a_case_iii();
+    let root = Path::new("target/bench-reports/written");
+    bencher.bench_local(|| {
+        let batch = batched.then(wingrange::report::defer_durability);
+        for i in 0..10 {
+            let dir = root.join(format!("a-{i}"));
+            wingrange::report::write_scenario_report(&dir, &sc, Ok(&traj), &[])
+                .unwrap_or_else(|e| panic!("{e}"));
+        }
+        if let Some(batch) = batch {
+            batch.finish().unwrap_or_else(|e| panic!("{e}"));
+        }
+    });
+}
+
+/// The fine sweep of configuration D (213 members) on 1 and 2 threads: the speed-up of a
+/// study from a second core.
+#[divan::bench(sample_count = 3, args = [1, 2])]
+fn sweep_fine_d_jobs(bencher: divan::Bencher, jobs: usize) {
+    let options = wingrange::scenario::LoadOptions::confined_to_current_dir();
+    let study = wingrange::study::load(Path::new("scenarios/thesis/study/fine-d.yaml"), &options)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .unwrap_or_else(|| panic!("fine-d has a study block"));
+    let reports = Path::new("target/bench-reports/sweep");
+    bencher.bench_local(|| {
+        wingrange::study::run(&study, &options, jobs, reports).map(|r| black_box(r).counts)
+    });
+}

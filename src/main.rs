@@ -262,6 +262,8 @@ fn run(
         Ok(lock) => lock,
         Err(code) => return code,
     };
+    // One flush to disk for the run's report files, at the end (not one per file).
+    let durable = report::defer_durability();
     let mut out = Printer::new(std::io::stdout().lock());
     let mut tally = Tally::default();
     let mut run_failed = false;
@@ -314,6 +316,13 @@ fn run(
                 tally.unwritten += 1;
             }
         }
+    }
+    if let Err(e) = durable.finish() {
+        say!(
+            "error: cannot flush the reports to disk: {}",
+            files::plain_io_error(&e)
+        );
+        tally.unwritten += 1;
     }
     out.line(&tally.closing_line());
     // A closed standard output (`| head -1`) is a quiet end: the reports are written.

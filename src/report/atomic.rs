@@ -9,6 +9,7 @@
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 /// Marker of a temporary being written, `.<name>.tmp-wingrange-<pid>`.
 const TEMPORARY_MARKER: &str = ".tmp-wingrange-";
@@ -25,17 +26,109 @@ fn sibling(path: &Path, marker: &str) -> PathBuf {
     dir.join(format!(".{name}{marker}{}", std::process::id()))
 }
 
-fn write_synced(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+/// The outputs written while a [`DurableBatch`] is open, made durable when it closes; `None`
+/// when no batch is open (each file is then flushed as it is written).
+static PENDING: Mutex<Option<Vec<PathBuf>>> = Mutex::new(None);
+
+/// One flush to disk for all of a run's outputs instead of one per file: while the batch is
+/// open, files are still written to a staging name and renamed into place (a reader never
+/// sees half a file), but their flush to disk (`fsync`) is deferred to [`DurableBatch::finish`],
+/// which flushes every file and folder written, back to back, once the run's writing is done.
+/// The flushes after the first find little left to write, so a run pays about one disk
+/// round trip instead of one per file. A crash before `finish` can leave that run's files
+/// incomplete on disk; the next run replaces them.
+#[derive(Debug)]
+pub struct DurableBatch {
+    open: bool,
+}
+
+/// Open a batch (see [`DurableBatch`]).
+pub fn defer_durability() -> DurableBatch {
+    *pending() = Some(Vec::new());
+    DurableBatch { open: true }
+}
+
+fn pending() -> std::sync::MutexGuard<'static, Option<Vec<PathBuf>>> {
+    PENDING
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+impl DurableBatch {
+    /// Flush every output written since the batch opened, and close it.
+    pub fn finish(mut self) -> std::io::Result<()> {
+        self.open = false;
+        flush_pending()
+    }
+}
+
+impl Drop for DurableBatch {
+    /// A batch dropped unfinished (an early return) still flushes what it wrote.
+    fn drop(&mut self) {
+        if self.open {
+            let _ = flush_pending();
+        }
+    }
+}
+
+/// Flush the files and folders the open batch noted (each once), then their folders, and
+/// close the batch.
+fn flush_pending() -> std::io::Result<()> {
+    let written: std::collections::BTreeSet<PathBuf> =
+        pending().take().unwrap_or_default().into_iter().collect();
+    let mut folders = std::collections::BTreeSet::new();
+    for path in written {
+        if path.is_dir() {
+            for entry in fs::read_dir(&path)? {
+                sync_file(&entry?.path())?;
+            }
+            folders.insert(path.clone());
+        } else {
+            sync_file(&path)?;
+        }
+        folders.insert(path.parent().unwrap_or(Path::new(".")).to_path_buf());
+    }
+    folders.iter().try_for_each(|f| sync_folder(f))
+}
+
+/// Flush one file; a file removed since it was written has nothing left to flush.
+fn sync_file(path: &Path) -> std::io::Result<()> {
+    match fs::File::open(path) {
+        Ok(f) => f.sync_all(),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+        Err(e) => Err(e),
+    }
+}
+
+/// Flush a folder's entries (the names renamed into it). Where a folder cannot be opened as
+/// a file (not on POSIX systems), there is nothing to flush.
+fn sync_folder(folder: &Path) -> std::io::Result<()> {
+    match fs::File::open(folder) {
+        Ok(f) => f.sync_all().or(Ok(())),
+        Err(_) => Ok(()),
+    }
+}
+
+/// Flush `file` now, or note `target` (where it will be renamed to) for the open batch.
+fn sync_or_defer(file: &fs::File, target: &Path) -> std::io::Result<()> {
+    if let Some(list) = pending().as_mut() {
+        list.push(target.to_path_buf());
+        return Ok(());
+    }
+    file.sync_all()
+}
+
+fn write_synced(path: &Path, bytes: &[u8], target: &Path) -> std::io::Result<()> {
     let mut file = fs::File::create(path)?;
     file.write_all(bytes)?;
-    file.sync_all()
+    sync_or_defer(&file, target)
 }
 
 /// Write `bytes` to `path` atomically.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     fs::create_dir_all(path.parent().unwrap_or(Path::new(".")))?;
     let temp = sibling(path, TEMPORARY_MARKER);
-    let result = write_synced(&temp, bytes).and_then(|()| fs::rename(&temp, path));
+    let result = write_synced(&temp, bytes, path).and_then(|()| fs::rename(&temp, path));
     if result.is_err() {
         let _ = fs::remove_file(&temp);
     }
@@ -48,7 +141,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
 pub fn replace_folder(dir: &Path, files: &[(&str, &[u8])]) -> std::io::Result<()> {
     replace_folder_with(dir, |staging| {
         for (name, bytes) in files {
-            write_synced(&staging.join(name), bytes)?;
+            write_synced(&staging.join(name), bytes, dir)?;
         }
         Ok(())
     })
@@ -163,6 +256,20 @@ mod tests {
         assert_eq!(fs::read(&target).unwrap(), b"two");
         let leftovers = fs::read_dir(&dir).unwrap().count();
         assert_eq!(leftovers, 1);
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_batch_defers_the_flush_and_closes() {
+        let dir = scratch("batch");
+        let batch = defer_durability();
+        write_atomic(&dir.join("a.json"), b"a").unwrap();
+        replace_folder(&dir.join("scenario"), &[("summary.json", b"{}")]).unwrap();
+        assert!(pending().as_ref().is_some_and(|p| !p.is_empty()));
+        batch.finish().unwrap();
+        assert!(pending().is_none(), "the batch is still open");
+        assert_eq!(fs::read(dir.join("a.json")).unwrap(), b"a");
+        assert_eq!(fs::read(dir.join("scenario/summary.json")).unwrap(), b"{}");
         fs::remove_dir_all(&dir).unwrap();
     }
 

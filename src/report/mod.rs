@@ -10,7 +10,10 @@ mod lock;
 pub mod pdf;
 pub mod summary;
 
-pub use atomic::{remove_stale_temporaries, replace_folder, replace_folder_with, write_atomic};
+pub use atomic::{
+    DurableBatch, defer_durability, remove_stale_temporaries, replace_folder, replace_folder_with,
+    write_atomic,
+};
 pub use lock::{LOCK_FILE, ReportsLock, lock_reports};
 
 use crate::scenario::Scenario;

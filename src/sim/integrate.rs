@@ -51,6 +51,69 @@ pub struct Leg {
     pub states: Vec<StateVector>,
     pub stats: SolverStats,
     pub stop: Stop,
+    /// The derivative f(t, y) the solver computed at the last two accepted points
+    /// (`before`, `last`); `None` where it reported none (the leg's start).
+    pub derivatives: EndDerivatives,
+}
+
+/// One point of an accepted step: time, state and, when the solver reported it, the
+/// derivative there (the step's first-same-as-last stage, computed anyway).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepPoint {
+    pub t: f64,
+    pub y: StateVector,
+    pub f: Option<StateVector>,
+}
+
+/// The derivatives at a leg's last two accepted points, as the solver's `solout` saw them.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct EndDerivatives {
+    pub before: Option<StateVector>,
+    pub last: Option<StateVector>,
+}
+
+impl Leg {
+    /// The leg's last accepted step, (start, end), if it took one.
+    pub fn last_step(&self) -> Option<(StepPoint, StepPoint)> {
+        let n = self.states.len();
+        if n < 2 {
+            return None;
+        }
+        // The derivative before the last one belongs to the step's start only if the solver
+        // reported one there (it reports none at the leg's start).
+        let before = if n >= 3 {
+            self.derivatives.before
+        } else {
+            None
+        };
+        Some((
+            StepPoint {
+                t: self.times[n - 2],
+                y: self.states[n - 2],
+                f: before,
+            },
+            StepPoint {
+                t: self.times[n - 1],
+                y: self.states[n - 1],
+                f: self.derivatives.last,
+            },
+        ))
+    }
+
+    /// A trial size for the first step of the leg that continues this one: the length of
+    /// its last step the controller chose freely (the final step of a leg that reached its
+    /// end time was cut to reach it). Starting there instead of from the solver's initial
+    /// guess saves the guess's two evaluations and the steps that grow from it.
+    pub fn step_hint(&self) -> Option<f64> {
+        let n = self.times.len();
+        let step = |i: usize| self.times[i] - self.times[i - 1];
+        match self.stop {
+            Stop::Event if n >= 2 => Some(step(n - 1)),
+            Stop::Reached if n >= 3 => Some(step(n - 2)),
+            _ => None,
+        }
+        .filter(|h| h.is_finite() && *h > 0.0)
+    }
 }
 
 /// Why a leg failed inside the solver, and where: the last accepted step.
@@ -62,18 +125,20 @@ pub struct LegFailure {
     pub reason: String,
 }
 
-struct Watcher<'a> {
+struct Watcher<'a, 'b> {
     dynamics: &'a Dynamics<'a>,
     events: &'a [&'a dyn EventFunction],
     last: Vec<f64>,
+    derivatives: &'b mut EndDerivatives,
 }
 
-impl System<f64, StateVector> for Watcher<'_> {
+impl System<f64, StateVector> for Watcher<'_, '_> {
     fn system(&self, _t: f64, y: &StateVector, dy: &mut StateVector) {
         self.dynamics.vector_derivative(y, dy);
     }
 
-    fn solout(&mut self, t: f64, y: &StateVector, _dy: &StateVector) -> bool {
+    fn solout(&mut self, t: f64, y: &StateVector, dy: &StateVector) -> bool {
+        self.derivatives.before = self.derivatives.last.replace(*dy);
         if !y.iter().all(|v| v.is_finite()) {
             return true;
         }
@@ -134,10 +199,12 @@ pub fn integrate_leg(
     events: &[&dyn EventFunction],
     first_step: Option<f64>,
 ) -> Result<Leg, LegFailure> {
+    let mut derivatives = EndDerivatives::default();
     let watcher = Watcher {
         dynamics,
         events,
         last: events.iter().map(|e| e.value(t0, &y0)).collect(),
+        derivatives: &mut derivatives,
     };
     if t1 <= t0 {
         return Ok(Leg {
@@ -145,6 +212,7 @@ pub fn integrate_leg(
             states: vec![y0],
             stats: SolverStats::default(),
             stop: Stop::Reached,
+            derivatives,
         });
     }
     let h_max = settings.max_step_s.min(t1 - t0);
@@ -164,7 +232,7 @@ pub fn integrate_leg(
                 c.min_ratio,
                 c.max_ratio,
                 h_max,
-                first_step.unwrap_or(0.0),
+                first_step.map_or(0.0, |h| h.min(h_max)),
                 settings.max_steps,
                 NEVER_TEST_STIFFNESS,
                 OutputType::Sparse,
@@ -194,6 +262,7 @@ pub fn integrate_leg(
             rejected_steps: u64::from(stats.rejected_steps),
         },
         stop,
+        derivatives,
     })
 }
 

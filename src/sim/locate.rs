@@ -3,15 +3,28 @@
 //! The state at a trial time t in [t_a, t_b] is found by integrating from the step's start
 //! (t_a, y_a) with a first trial step of exactly t - t_a. Because the step from t_a to t_b was
 //! accepted, the shorter step is accepted too, so y(t) is one Runge-Kutta step: a smooth
-//! function of t of the method's order, with no step-selection noise. The root is bracketed
-//! by the Illinois variant of regula falsi (Dowell & Jarratt, BIT 11, 1971), which keeps a
-//! bracket and converges superlinearly, until the bracket is no wider than
+//! function of t of the method's order, with no step-selection noise. Every trial time costs
+//! one such step, so the search spends as few as it can:
+//!
+//! 1. The first trial is the crossing of the event function on the cubic Hermite interpolant
+//!    of the accepted step (its end states and derivatives, which the solver computed
+//!    anyway; Hairer, Norsett & Wanner, Solving ODEs I, Section II.6), found without any
+//!    right-hand-side evaluation.
+//! 2. Each exact trial state y(t), with its derivative f = dy/dt (the step's last stage),
+//!    gives a Newton step t - g / (dg/dt), with dg/dt the central difference of g along f.
+//!    When the Newton step is below a quarter of the tolerance, the next trial is twice the
+//!    Newton step past the root (at least a few ulps of t), which closes the bracket a
+//!    distance of the order of that step from the root.
+//! 3. A trial outside the bracket falls back to the Illinois variant of regula falsi
+//!    (Dowell & Jarratt, BIT 11, 1971) on the bracket's ends.
+//!
+//! The bracket is kept from exact states only, and the search ends when it is no wider than
 //! [`EVENT_TIME_TOLERANCE_S`]. The event is placed at the bracket's after-crossing end, so
 //! the condition holds in the state handed to the next phase.
 
 use super::dynamics::{Dynamics, StateVector};
 use super::events::crosses;
-use super::integrate::{EventFunction, LegFailure, SolverStats, integrate_leg};
+use super::integrate::{EventFunction, LegFailure, SolverStats, StepPoint, integrate_leg};
 use crate::scenario::SolverSettings;
 
 /// Width of the final bracket around an event time, s.
@@ -19,6 +32,12 @@ pub const EVENT_TIME_TOLERANCE_S: f64 = 1e-10;
 
 /// Iteration cap of the bracketing search (bisection alone needs about 40 from a 5 s step).
 const MAX_ITERATIONS: usize = 200;
+
+/// Iteration cap of the search on the interpolant (no right-hand-side evaluations).
+const MAX_INTERPOLANT_ITERATIONS: usize = 60;
+
+/// Time offset of the central difference of g along the derivative, s.
+const DIFFERENCE_STEP_S: f64 = 1e-4;
 
 /// A located event: which function, when, the state there, and the work it took.
 #[derive(Debug, Clone)]
@@ -29,89 +48,263 @@ pub struct Located {
     pub stats: SolverStats,
 }
 
-/// The state at `t`, one step from (`ta`, `ya`).
-fn state_at(
-    settings: &SolverSettings,
-    dynamics: &Dynamics<'_>,
-    (ta, ya): (f64, StateVector),
-    t: f64,
-    stats: &mut SolverStats,
-) -> Result<StateVector, LegFailure> {
-    if t - ta <= 0.0 {
-        return Ok(ya);
-    }
-    let leg = integrate_leg(settings, dynamics, (ta, ya), t, &[], Some(t - ta))?;
-    stats.add(leg.stats);
-    Ok(leg.states.last().copied().unwrap_or(ya))
+/// What the search needs to take exact trial steps from the step's start.
+struct Stepper<'a> {
+    settings: &'a SolverSettings,
+    dynamics: &'a Dynamics<'a>,
+    start: (f64, StateVector),
+    stats: SolverStats,
 }
 
-/// Find the earliest crossing among `events` in the step (`ta`, `ya`) -> (`tb`, `yb`).
-/// Returns `None` if no event changes sign on that step.
+impl Stepper<'_> {
+    /// The state at `t`, one step from the step's start, and the derivative there.
+    fn state_at(&mut self, t: f64) -> Result<(StateVector, Option<StateVector>), LegFailure> {
+        let (ta, ya) = self.start;
+        if t - ta <= 0.0 {
+            return Ok((ya, None));
+        }
+        let leg = integrate_leg(self.settings, self.dynamics, (ta, ya), t, &[], Some(t - ta))?;
+        self.stats.add(leg.stats);
+        Ok((
+            leg.states.last().copied().unwrap_or(ya),
+            leg.derivatives.last,
+        ))
+    }
+}
+
+/// The cubic Hermite interpolant of one accepted step from its end states and derivatives.
+struct Hermite {
+    a: StepPoint,
+    fa: StateVector,
+    b: StepPoint,
+    fb: StateVector,
+}
+
+impl Hermite {
+    /// y(t) = h00 y_a + h10 h f_a + h01 y_b + h11 h f_b, with s = (t - t_a)/h and the cubic
+    /// Hermite basis h00 = 2s^3 - 3s^2 + 1, h10 = s^3 - 2s^2 + s, h01 = 3s^2 - 2s^3,
+    /// h11 = s^3 - s^2.
+    fn at(&self, t: f64) -> StateVector {
+        let h = self.b.t - self.a.t;
+        let s = (t - self.a.t) / h;
+        let (s2, s3) = (s * s, s * s * s);
+        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
+        let h10 = s3 - 2.0 * s2 + s;
+        let h01 = 3.0 * s2 - 2.0 * s3;
+        let h11 = s3 - s2;
+        self.a.y * h00 + self.fa * (h10 * h) + self.b.y * h01 + self.fb * (h11 * h)
+    }
+
+    /// The crossing of `event` on the interpolant inside (`a`, `b`), by Illinois.
+    fn crossing(&self, event: &dyn EventFunction, a: f64, b: f64) -> Option<f64> {
+        let g = |t: f64| event.value(t, &self.at(t));
+        let direction = event.direction();
+        let (mut lo, mut hi) = ((a, g(a)), (b, g(b)));
+        if !crosses(lo.1, hi.1, direction) {
+            return None;
+        }
+        let mut kept_side = 0i8;
+        for _ in 0..MAX_INTERPOLANT_ITERATIONS {
+            if hi.0 - lo.0 <= EVENT_TIME_TOLERANCE_S {
+                break;
+            }
+            let t = secant_or_midpoint(lo, hi);
+            let gt = g(t);
+            illinois(&mut lo, &mut hi, (t, gt), direction, &mut kept_side);
+            if gt == 0.0 {
+                break;
+            }
+        }
+        Some(hi.0)
+    }
+}
+
+/// The secant of the bracket's ends, or its midpoint when the secant leaves it.
+fn secant_or_midpoint((a, ga): (f64, f64), (b, gb): (f64, f64)) -> f64 {
+    let secant = b - gb * (b - a) / (gb - ga);
+    if secant > a && secant < b && secant.is_finite() {
+        secant
+    } else {
+        0.5 * (a + b)
+    }
+}
+
+/// Move the bracket end on the side of (`t`, `g`); halve the other end's value when the same
+/// side moves twice (the Illinois rule). Returns whether `t` is past the crossing.
+fn illinois(
+    (a, ga): &mut (f64, f64),
+    (b, gb): &mut (f64, f64),
+    (t, g): (f64, f64),
+    direction: crate::scenario::Direction,
+    kept_side: &mut i8,
+) -> bool {
+    if crosses(*ga, g, direction) {
+        (*b, *gb) = (t, g);
+        if *kept_side == -1 {
+            *ga *= 0.5;
+        }
+        *kept_side = -1;
+        true
+    } else {
+        (*a, *ga) = (t, g);
+        if *kept_side == 1 {
+            *gb *= 0.5;
+        }
+        *kept_side = 1;
+        false
+    }
+}
+
+/// The next trial after an exact state (`t`, `y`, `f`) with value `g`: a Newton step on
+/// g(t), with dg/dt = (g(y + e f) - g(y - e f)) / 2e; when that step is below a quarter of
+/// `tolerance`, twice the step, across the root (towards the other end of the bracket).
+fn newton_trial(
+    event: &dyn EventFunction,
+    (t, y, f): (f64, &StateVector, &StateVector),
+    g: f64,
+    past: bool,
+    tolerance: f64,
+) -> Option<f64> {
+    let e = DIFFERENCE_STEP_S;
+    let slope = (event.value(t + e, &(y + f * e)) - event.value(t - e, &(y - f * e))) / (2.0 * e);
+    let step = -g / slope;
+    if !step.is_finite() {
+        return None;
+    }
+    if step.abs() >= 0.25 * tolerance {
+        return Some(t + step);
+    }
+    // Newton converges quadratically: the root is within far less than `step` of t + step.
+    // Overshoot it by |step| (at least a few ulps of t), so the bracket closes on a width of
+    // about 2 |step| and the after-crossing end lies that close to the root.
+    let across = (2.0 * step.abs()).max(8.0 * f64::EPSILON * t.abs().max(1.0));
+    Some(if past { t - across } else { t + across })
+}
+
+/// The end of one step as the search starts from it: the derivative at the step's start is
+/// computed (one evaluation) when the solver did not report it.
+fn with_derivative(
+    p: StepPoint,
+    dynamics: &Dynamics<'_>,
+    stats: &mut SolverStats,
+) -> (StepPoint, StateVector) {
+    let f = p.f.unwrap_or_else(|| {
+        let mut f = StateVector::zeros();
+        dynamics.vector_derivative(&p.y, &mut f);
+        stats.rhs_evaluations += 1;
+        f
+    });
+    (p, f)
+}
+
+/// Find the earliest crossing among `events` in the accepted step `a` -> `b` (of crossings
+/// at the same time, the first listed). Returns `None` if no event changes sign on that
+/// step.
+///
+/// The functions that change sign are searched in the order of their crossings on the
+/// interpolant, so the earliest is usually located first and every later one is dismissed
+/// by its value at the located state, without a trial step (a fast fall through the 0.5 km
+/// grid of the atmosphere's molecular-weight ratio crosses a dozen breakpoints in one step).
 pub fn locate_first(
     settings: &SolverSettings,
     dynamics: &Dynamics<'_>,
-    (ta, ya): (f64, StateVector),
-    (tb, yb): (f64, StateVector),
+    a: StepPoint,
+    b: StepPoint,
     events: &[&dyn EventFunction],
 ) -> Result<Option<Located>, LegFailure> {
-    let mut stats = SolverStats::default();
+    let mut stepper = Stepper {
+        settings,
+        dynamics,
+        start: (a.t, a.y),
+        stats: SolverStats::default(),
+    };
+    let changing: Vec<usize> = (0..events.len())
+        .filter(|&i| {
+            let e = events[i];
+            crosses(e.value(a.t, &a.y), e.value(b.t, &b.y), e.direction())
+        })
+        .collect();
+    if changing.is_empty() {
+        return Ok(None);
+    }
+    let (pa, fa) = with_derivative(a, dynamics, &mut stepper.stats);
+    let (pb, fb) = with_derivative(b, dynamics, &mut stepper.stats);
+    let hermite = Hermite {
+        a: pa,
+        fa,
+        b: pb,
+        fb,
+    };
+    let mut order: Vec<(usize, Option<f64>)> = changing
+        .iter()
+        .map(|&i| (i, hermite.crossing(events[i], a.t, b.t)))
+        .collect();
+    order.sort_by(|x, y| x.1.unwrap_or(b.t).total_cmp(&y.1.unwrap_or(b.t)));
     let mut best: Option<Located> = None;
-    for (index, event) in events.iter().enumerate() {
-        let direction = event.direction();
-        let (mut a, mut ga) = (ta, event.value(ta, &ya));
-        let (mut b, mut gb, mut yb_now) = (tb, event.value(tb, &yb), yb);
-        if !crosses(ga, gb, direction) {
-            continue;
-        }
+    for (index, first) in order {
+        let event = events[index];
+        let ga = event.value(a.t, &a.y);
+        let (mut end, mut g_end, mut y_end) = (b.t, event.value(b.t, &b.y), b.y);
         // An earlier event found already bounds the search.
         if let Some(found) = &best {
             let g_found = event.value(found.time_s, &found.state);
-            if !crosses(ga, g_found, direction) {
+            if !crosses(ga, g_found, event.direction()) {
                 continue;
             }
-            (b, gb, yb_now) = (found.time_s, g_found, found.state);
+            (end, g_end, y_end) = (found.time_s, g_found, found.state);
         }
-        let mut kept_side = 0i8;
-        // Far from t = 0 the bracket cannot shrink below a few ulps of t.
-        let tolerance = EVENT_TIME_TOLERANCE_S.max(4.0 * f64::EPSILON * tb.abs());
-        for _ in 0..MAX_ITERATIONS {
-            if b - a <= tolerance {
-                break;
-            }
-            let secant = b - gb * (b - a) / (gb - ga);
-            let t = if secant > a && secant < b && secant.is_finite() {
-                secant
-            } else {
-                0.5 * (a + b)
-            };
-            let y = state_at(settings, dynamics, (ta, ya), t, &mut stats)?;
-            let g = event.value(t, &y);
-            if crosses(ga, g, direction) {
-                (b, gb, yb_now) = (t, g, y);
-                if kept_side == -1 {
-                    ga *= 0.5;
-                }
-                kept_side = -1;
-            } else {
-                (a, ga) = (t, g);
-                if kept_side == 1 {
-                    gb *= 0.5;
-                }
-                kept_side = 1;
-            }
-            if g == 0.0 {
-                break;
-            }
+        let (time_s, state) = bracket(&mut stepper, event, (a.t, ga), (end, g_end, y_end), first)?;
+        let earlier = best
+            .as_ref()
+            .is_none_or(|f| (time_s, index) < (f.time_s, f.index));
+        if earlier {
+            best = Some(Located {
+                index,
+                time_s,
+                state,
+                stats: SolverStats::default(),
+            });
         }
-        best = Some(Located {
-            index,
-            time_s: b,
-            state: yb_now,
-            stats: SolverStats::default(),
-        });
     }
     Ok(best.map(|mut found| {
-        found.stats = stats;
+        found.stats = stepper.stats;
         found
     }))
+}
+
+/// Shrink the bracket [`a`, `b`] of one event's crossing with exact trial states, starting
+/// from the trial `first`; returns the bracket's after-crossing end and its state.
+fn bracket(
+    stepper: &mut Stepper<'_>,
+    event: &dyn EventFunction,
+    mut lo: (f64, f64),
+    (b, gb, mut yb): (f64, f64, StateVector),
+    first: Option<f64>,
+) -> Result<(f64, StateVector), LegFailure> {
+    let direction = event.direction();
+    let mut hi = (b, gb);
+    let mut kept_side = 0i8;
+    // Far from t = 0 the bracket cannot shrink below a few ulps of t.
+    let tolerance = EVENT_TIME_TOLERANCE_S.max(4.0 * f64::EPSILON * b.abs());
+    let mut trial = first;
+    for _ in 0..MAX_ITERATIONS {
+        if hi.0 - lo.0 <= tolerance {
+            break;
+        }
+        let t = match trial.take() {
+            Some(t) if t > lo.0 && t < hi.0 => t,
+            _ => secant_or_midpoint(lo, hi),
+        };
+        let (y, f) = stepper.state_at(t)?;
+        let g = event.value(t, &y);
+        let past = illinois(&mut lo, &mut hi, (t, g), direction, &mut kept_side);
+        if past {
+            yb = y;
+        }
+        if g == 0.0 {
+            break;
+        }
+        trial = f.and_then(|f| newton_trial(event, (t, &y, &f), g, past, tolerance));
+    }
+    Ok((hi.0, yb))
 }

@@ -289,15 +289,14 @@ impl<'a> Runner<'a> {
         phase: &Phase,
         dynamics: &Dynamics<'_>,
         (t, y): (f64, StateVector),
-        t_stop: f64,
+        (t_stop, first_step): (f64, Option<f64>),
         watch: &[Watch<'_>],
     ) -> Result<(Leg, LegStop, SolverStats), Box<SimError>> {
         let settings = &self.sc.solver;
         let functions: Vec<&dyn EventFunction> =
             watch.iter().map(|w| w as &dyn EventFunction).collect();
-        let leg = integrate_leg(settings, dynamics, (t, y), t_stop, &functions, None)
+        let leg = integrate_leg(settings, dynamics, (t, y), t_stop, &functions, first_step)
             .map_err(|f| self.leg_failure(&phase.name, f, &y))?;
-        let n = leg.states.len();
         let last = leg.states.last().copied().unwrap_or(y);
         let stop = match leg.stop {
             Stop::NonFinite => {
@@ -311,9 +310,10 @@ impl<'a> Runner<'a> {
             }
             Stop::Reached => (LegStop::Reached, SolverStats::default()),
             Stop::Event => {
-                let bracket_a = (leg.times[n - 2], leg.states[n - 2]);
-                let bracket_b = (leg.times[n - 1], last);
-                let found = locate_first(settings, dynamics, bracket_a, bracket_b, &functions)
+                let Some((step_a, step_b)) = leg.last_step() else {
+                    return Ok((leg, LegStop::Unconfirmed, SolverStats::default()));
+                };
+                let found = locate_first(settings, dynamics, step_a, step_b, &functions)
                     .map_err(|f| self.leg_failure(&phase.name, f, &last))?;
                 match found {
                     Some(found) => {
@@ -393,12 +393,16 @@ impl<'a> Runner<'a> {
         let mut y = self.scaling.to_vector(&state);
         let mut mode = self.initial_mode(k, t, &y);
         let mut log = PhaseLog::default();
+        // The next leg's first trial step: the last free step of the previous leg.
+        let mut step_hint = None;
         let end = loop {
             let dynamics = self.dynamics(mode, t);
             let (t_stop, timed) = next_timed_stop(self.engine, phase, start, t);
             let switches = guidance::switches(&phase.guidance, mode);
             let watch = watch_list(phase, &switches, &dynamics);
-            let (leg, stop, location) = self.fly_leg(phase, &dynamics, (t, y), t_stop, &watch)?;
+            let (leg, stop, location) =
+                self.fly_leg(phase, &dynamics, (t, y), (t_stop, step_hint), &watch)?;
+            step_hint = leg.step_hint().or(step_hint);
             log.stats.add(leg.stats);
             log.location_stats.add(location);
             if self.traj.samples.len() as u64 + leg.states.len() as u64 > MAX_STORED_STEPS {
