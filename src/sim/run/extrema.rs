@@ -14,7 +14,7 @@ use super::{Runner, SimError};
 use crate::scenario::{Direction, QuantityName};
 use crate::sim::dynamics::{Dynamics, StateVector};
 use crate::sim::events::crosses;
-use crate::sim::integrate::{EventFunction, Leg};
+use crate::sim::integrate::{EventFunction, Leg, StepPoint};
 use crate::sim::locate::locate_first;
 use crate::sim::record::Sample;
 
@@ -105,8 +105,16 @@ impl Runner<'_> {
                 let found = locate_first(
                     &self.sc.solver,
                     dynamics,
-                    points[i],
-                    points[i + 1],
+                    StepPoint {
+                        t: points[i].0,
+                        y: points[i].1,
+                        f: None,
+                    },
+                    StepPoint {
+                        t: points[i + 1].0,
+                        y: points[i + 1].1,
+                        f: None,
+                    },
                     &[&slope],
                 )
                 .map_err(|f| self.leg_failure(phase, f, &points[i].1))?;
