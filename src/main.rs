@@ -402,12 +402,14 @@ fn run_studies(
     };
     let mut out = Printer::new(std::io::stdout().lock());
     let mut code = ExitCode::SUCCESS;
+    let mut tally = Tally::default();
     for s in studies {
         match study::run_shard(s, options, jobs, reports, shard) {
             Ok(ran) => {
                 let c = ran.counts;
                 let shard = shard.map_or(String::new(), |sh| format!(" shard {}/{}", sh.k, sh.n));
                 out.line(&study_line(&s.name, &shard, "", &c, &ran.dir));
+                print_study_checks(&mut out, &mut tally, &s.name, &ran.checks);
             }
             Err(e) => {
                 say!(
@@ -419,8 +421,37 @@ fn run_studies(
             }
         }
     }
+    studies_end(out, tally, code)
+}
+
+/// The verdicts of a study's checks, one console line each, counted in `tally`.
+fn print_study_checks(
+    out: &mut Printer<std::io::StdoutLock<'_>>,
+    tally: &mut Tally,
+    name: &str,
+    checks: &[validate::CheckResult],
+) {
+    for r in checks {
+        out.line(&report::console::check_line(name, r));
+        tally.add(r.verdict);
+    }
+}
+
+/// The closing tally of the studies' checks (when they have any); exit 1 when one failed.
+fn studies_end(
+    mut out: Printer<std::io::StdoutLock<'_>>,
+    tally: Tally,
+    code: ExitCode,
+) -> ExitCode {
+    if tally != Tally::default() {
+        out.line(&tally.closing_line());
+    }
     out.finish();
-    code
+    if tally.failed > 0 {
+        ExitCode::from(1)
+    } else {
+        code
+    }
 }
 
 /// `wingrange merge`: each study's shards into its report folder.
@@ -434,6 +465,7 @@ fn merge(studies: &[PathBuf], reports: &Path, options: &scenario::LoadOptions) -
     };
     let mut out = Printer::new(std::io::stdout().lock());
     let mut code = ExitCode::SUCCESS;
+    let mut tally = Tally::default();
     for f in studies {
         let s = match study::load(f, options) {
             Ok(Some(s)) => s,
@@ -452,6 +484,7 @@ fn merge(studies: &[PathBuf], reports: &Path, options: &scenario::LoadOptions) -
             Ok(ran) => {
                 let c = ran.counts;
                 out.line(&study_line(&s.name, "", "merged ", &c, &ran.dir));
+                print_study_checks(&mut out, &mut tally, &s.name, &ran.checks);
             }
             Err(e) => {
                 say!("error: {}", text::message(&e));
@@ -459,8 +492,7 @@ fn merge(studies: &[PathBuf], reports: &Path, options: &scenario::LoadOptions) -
             }
         }
     }
-    out.finish();
-    code
+    studies_end(out, tally, code)
 }
 
 fn check(files: &[PathBuf], options: &scenario::LoadOptions, set: &[Override]) -> ExitCode {
@@ -470,12 +502,13 @@ fn check(files: &[PathBuf], options: &scenario::LoadOptions, set: &[Override]) -
         match load_with_overrides(f, options, set) {
             Ok(sc) => match study::load(f, options) {
                 Ok(Some(s)) => out.line(&format!(
-                    "ok: {} ({} phases, {} checks; study {}: {} members)",
+                    "ok: {} ({} phases, {} checks; study {}: {} members, {} checks)",
                     f.display(),
                     sc.phases.len(),
                     sc.checks.len(),
                     text::escape_controls(&s.name),
-                    s.members
+                    s.members,
+                    s.expect.len()
                 )),
                 Ok(None) => out.line(&format!(
                     "ok: {} ({} phases, {} checks)",

@@ -144,6 +144,7 @@ pub fn evaluate(
 ) -> CheckResult {
     let computed = match &check.measure {
         Measure::Model(q) => audit::evaluate(q, sc),
+        Measure::Study(what) => Err(format!("'{what}' is a study's result: its study judges it")),
         Measure::Run { quantity, at } => read(traj, *quantity, at).and_then(|value| match other {
             None => Ok(value),
             Some(base) => {

@@ -360,3 +360,134 @@ fn four_shards_merged_are_byte_identical_to_one_run_and_a_missing_shard_is_named
     let _ = std::fs::remove_dir_all(&one);
     let _ = std::fs::remove_dir_all(&four);
 }
+
+/// The console lines of `wingrange args` that are verdicts, and the closing tally.
+fn verdict_lines(out: &str) -> Vec<&str> {
+    out.lines().filter(|l| !l.starts_with("study ")).collect()
+}
+
+#[test]
+fn study_checks_have_verdicts_a_tally_and_an_exit_code_and_a_merge_judges_alike() {
+    let (one, four) = (temp_dir("checks-one"), temp_dir("checks-four"));
+    let file = "tests/studies/vacuum-ballistic-checks.yaml";
+    let one_arg = one.display().to_string();
+    let (code, out, err) = wingrange(&["run", file, "--reports", &one_arg, "--jobs", "2"]);
+    assert_eq!(code, 1, "a failed study check exits 1:\n{out}{err}");
+    let lines = verdict_lines(&out);
+    for (k, (verdict, id)) in [
+        ("pass", "best-range"),
+        ("pass", "best-range-at-500"),
+        ("pass", "range-at-30-deg"),
+        ("FAIL", "deliberately-wrong"),
+        ("FAIL", "no-value"),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let want = format!("{verdict:<10} vacuum-ballistic-checks / {id}: reference ");
+        assert!(lines[k].starts_with(&want), "line {k}: {}", lines[k]);
+    }
+    assert!(
+        lines[0].ends_with("[member 7 (speed = 1000 m/s, theta = 45 deg)]"),
+        "{}",
+        lines[0]
+    );
+    assert!(
+        lines[4]
+            .contains("member 11 (speed = 0 m/s, theta = 30 deg) gives no value (status failed"),
+        "{}",
+        lines[4]
+    );
+    assert_eq!(lines.last(), Some(&"3 passed, 2 failed"), "{out}");
+    let summary =
+        std::fs::read_to_string(one.join("vacuum-ballistic-checks/summary.json")).expect("summary");
+    let json: serde_json::Value = serde_json::from_str(&summary).expect("json");
+    let verdicts: Vec<&str> = json["study"]["expect"]
+        .as_array()
+        .expect("expect")
+        .iter()
+        .map(|c| c["verdict"].as_str().unwrap_or(""))
+        .collect();
+    assert_eq!(verdicts, ["pass", "pass", "pass", "FAIL", "FAIL"]);
+    // Shards are not judged; the merge judges the whole, with the same lines and bytes.
+    let four_arg = four.display().to_string();
+    for k in 1..=4 {
+        let shard = format!("{k}/4");
+        let (code, out, err) = wingrange(&["run", file, "--reports", &four_arg, "--shard", &shard]);
+        assert_eq!(code, 0, "{out}{err}");
+        assert_eq!(
+            verdict_lines(&out),
+            Vec::<&str>::new(),
+            "a shard has no verdicts"
+        );
+    }
+    let (code, merged, err) = wingrange(&["merge", file, "--reports", &four_arg]);
+    assert_eq!(code, 1, "{merged}{err}");
+    assert_eq!(verdict_lines(&merged), lines);
+    let again = std::fs::read_to_string(four.join("vacuum-ballistic-checks/summary.json"))
+        .expect("summary");
+    assert_eq!(again, summary);
+    let _ = std::fs::remove_dir_all(&one);
+    let _ = std::fs::remove_dir_all(&four);
+}
+
+#[test]
+fn the_closed_form_checks_of_the_test_studies_pass() {
+    let reports = temp_dir("closed-forms");
+    for (file, checks) in [
+        ("tests/studies/vacuum-ballistic-optimum.yaml", 2),
+        ("tests/studies/vacuum-vertical-sensitivity.yaml", 2),
+        ("tests/studies/vacuum-vertical-monte-carlo.yaml", 2),
+    ] {
+        let s = load(file);
+        let ran = study::run(&s, &LoadOptions::confined_to_current_dir(), 2, &reports)
+            .expect("the study runs");
+        assert_eq!(ran.checks.len(), checks, "{file}");
+        for r in &ran.checks {
+            assert_eq!(
+                r.verdict,
+                wingrange::validate::Verdict::Pass,
+                "{file}: {}",
+                wingrange::report::console::check_line(&s.name, r)
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&reports);
+}
+
+/// The bad-study corpus: each file in `tests/bad-studies/` holds one kind of mistake in a
+/// `study.expect` block (its first line says which). Each must be refused by `study::load`
+/// with a place, and its message is pinned (`snapshots/bad_study__<stem>.snap`).
+#[test]
+fn every_bad_study_check_is_refused_with_a_placed_message() {
+    let mut files: Vec<PathBuf> = std::fs::read_dir("tests/bad-studies")
+        .expect("the corpus")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 10, "{} files", files.len());
+    for path in &files {
+        let stem = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or_default();
+        let text = match study::load(path, &LoadOptions::confined_to_current_dir()) {
+            Ok(_) => panic!("{} was accepted", path.display()),
+            Err(e) => e.to_string(),
+        };
+        let place = format!("{}:", path.display());
+        assert!(
+            text.lines()
+                .filter(|l| l.starts_with("error: "))
+                .all(|l| l.starts_with(&format!("error: {place}")) && !l.contains(":0:0:")),
+            "{}: an error without its place:\n{text}",
+            path.display()
+        );
+        let mut settings = insta::Settings::clone_current();
+        settings.set_snapshot_path(concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"));
+        settings.set_prepend_module_to_snapshot(false);
+        settings.set_description(path.display().to_string());
+        settings.bind(|| insta::assert_snapshot!(format!("bad_study__{stem}"), text));
+    }
+}

@@ -109,6 +109,9 @@ pub enum Measure {
     },
     /// A quantity of the scenario's models (an audit of the thesis's arithmetic).
     Model(ModelQuantity),
+    /// A result of a study (`optimum:theta`, a result over members, an elasticity), as the
+    /// study describes it; the study reads it from its outputs and judges it.
+    Study(String),
 }
 
 impl Measure {
@@ -116,12 +119,14 @@ impl Measure {
         match self {
             Measure::Run { quantity, .. } => quantity.name().to_string(),
             Measure::Model(q) => q.label(),
+            Measure::Study(what) => what.clone(),
         }
     }
     pub fn at_label(&self) -> &str {
         match self {
             Measure::Run { at, .. } => at.label(),
             Measure::Model(_) => "model",
+            Measure::Study(_) => "study",
         }
     }
 }

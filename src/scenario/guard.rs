@@ -134,7 +134,7 @@ fn names(sc: &Scenario) -> Vec<(&'static str, &str, String)> {
     let (mut expect, mut audit) = (0, 0);
     for c in &sc.checks {
         let (list, k) = match c.measure {
-            Measure::Run { .. } => ("expect", &mut expect),
+            Measure::Run { .. } | Measure::Study(_) => ("expect", &mut expect),
             Measure::Model(_) => ("audit", &mut audit),
         };
         out.push(("a check id", c.id.as_str(), format!("{list}[{k}].id")));

@@ -13,7 +13,9 @@ mod model;
 pub mod raw;
 mod yaml;
 
-pub use build::{DEFAULT_TIME_LIMIT_S, Edit, LoadOptions, load_program, load_vehicle};
+pub use build::{
+    DEFAULT_TIME_LIMIT_S, Edit, LoadOptions, load_program, load_vehicle, parse_reference,
+};
 pub use checks::{Check, CheckPoint, Measure, Plot, QuantityName, Record, Tolerance};
 pub use diagnostic::{Diagnostic, InputError};
 pub use end_condition::{Direction, EndCondition, Watched};

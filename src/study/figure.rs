@@ -15,10 +15,16 @@ fn number_and_unit(shown: &str) -> Option<(f64, &str)> {
     Some((number, parts.next().unwrap_or("")))
 }
 
-/// The file name of a value that names a file (`../../vehicles/config-a.yaml` -> `config-a`).
-fn short(shown: &str) -> &str {
-    let name = shown.rsplit('/').next().unwrap_or(shown);
-    name.strip_suffix(".yaml").unwrap_or(name)
+/// The stem of a value that names a file (`../../vehicles/config-a.yaml` -> `config-a`); any
+/// other value as it is (`1000 m/s`).
+pub fn short(shown: &str) -> &str {
+    let Some(stem) = shown
+        .strip_suffix(".yaml")
+        .or_else(|| shown.strip_suffix(".yml"))
+    else {
+        return shown;
+    };
+    stem.rsplit('/').next().unwrap_or(stem)
 }
 
 /// The figure of `study` from its `study.csv` at `csv_file`; `None` unless the study is a
@@ -88,7 +94,7 @@ pub fn sweep_chart(study: &Study, csv_file: &Path) -> std::io::Result<Option<Cha
     ))))
 }
 
-fn slug(text: &str) -> String {
+pub fn slug(text: &str) -> String {
     let s: String = text
         .chars()
         .map(|c| {

@@ -32,6 +32,87 @@ pub struct StudyFile {
     pub sensitivity: Option<SensitivityFile>,
     /// Samples of the scenario with fields dispersed at random (instead of a sweep).
     pub monte_carlo: Option<MonteCarloFile>,
+    /// Checks on the study's results (the optimum, a member's result, the best over the
+    /// members, a Monte Carlo statistic, an elasticity), with the verdicts of `expect`.
+    #[serde(default)]
+    pub expect: Vec<ExpectFile>,
+}
+
+/// A check on a study's result: give one of `result`, `optimum` and `elasticity`.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ExpectFile {
+    #[schemars(with = "String")]
+    pub id: Spanned<String>,
+    /// One of the study's `results` (`range@impact [ft]`; at the optimum when optimising).
+    #[schemars(with = "Option<String>")]
+    pub result: Option<Spanned<String>>,
+    /// The optimiser's value of a field it varies, by its name (`theta`).
+    #[schemars(with = "Option<String>")]
+    pub optimum: Option<Spanned<String>>,
+    /// An elasticity of the `sensitivity:` block.
+    pub elasticity: Option<ElasticityFile>,
+    /// The member whose value is read, by the values of the varied axes
+    /// (`{ configuration: config-a, theta: 40 deg }`); a file value may be named by its stem.
+    #[serde(default)]
+    #[schemars(with = "std::collections::BTreeMap<String, String>")]
+    pub member: std::collections::BTreeMap<String, Spanned<Scalar>>,
+    /// The largest or smallest value over the members (those `member` selects).
+    pub best: Option<Best>,
+    /// A Monte Carlo's statistic of the result over the samples.
+    pub statistic: Option<Statistic>,
+    /// Reference value with its unit, as for a scenario's `expect`.
+    #[schemars(with = "String")]
+    pub reference: Spanned<String>,
+    /// `<p> %` of the reference, or absolute with a unit.
+    #[schemars(with = "String")]
+    pub tolerance: Spanned<String>,
+    /// Where the reference comes from (a thesis figure, a closed form).
+    pub source: String,
+    pub erratum: Option<String>,
+    pub note: Option<String>,
+}
+
+/// An elasticity (dR/R)/(dp/p): `result` R and `field` p by their names in `sensitivity`.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ElasticityFile {
+    #[schemars(with = "String")]
+    pub result: Spanned<String>,
+    #[schemars(with = "String")]
+    pub field: Spanned<String>,
+}
+
+/// Which end of the members' values a check reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Best {
+    Max,
+    Min,
+}
+
+/// A statistic of a Monte Carlo's result (`monte_carlo.csv`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Statistic {
+    Mean,
+    Std,
+    P5,
+    P50,
+    P95,
+}
+
+impl Statistic {
+    /// The column of `monte_carlo.csv`.
+    pub fn column(self) -> &'static str {
+        match self {
+            Statistic::Mean => "mean",
+            Statistic::Std => "std",
+            Statistic::P5 => "p5",
+            Statistic::P50 => "p50",
+            Statistic::P95 => "p95",
+        }
+    }
 }
 
 /// Monte Carlo: `samples` members, each with its fields drawn from their dispersions.

@@ -9,6 +9,8 @@
 //! (rayon) in chunks and written in member order, so the outputs do not depend on the
 //! number of threads, and memory does not grow with the number of members.
 
+pub mod charts;
+pub mod expect;
 pub mod figure;
 pub mod file;
 pub mod member;
@@ -47,6 +49,8 @@ pub struct Study {
     pub monte_carlo: Option<monte_carlo::MonteCarlo>,
     /// Members: of the sweep (1 without one), or the Monte Carlo samples.
     pub members: usize,
+    /// Checks on the study's results (`study.expect`).
+    pub expect: Vec<expect::StudyCheck>,
 }
 
 /// The result specifications written at `path` (`study.results`), each refused with its place.
@@ -267,12 +271,7 @@ pub fn load(file: &Path, options: &LoadOptions) -> Result<Option<Study>, InputEr
             }
         }
     }
-    if !errors.is_empty() {
-        return Err(InputError {
-            diagnostics: errors,
-        });
-    }
-    Ok(Some(Study {
+    let mut study = Study {
         name,
         file: file.to_path_buf(),
         axes,
@@ -282,7 +281,15 @@ pub fn load(file: &Path, options: &LoadOptions) -> Result<Option<Study>, InputEr
         sensitivity,
         monte_carlo,
         members,
-    }))
+        expect: Vec::new(),
+    };
+    study.expect = expect::build(file, &sf.expect, &study, &mut errors);
+    if !errors.is_empty() {
+        return Err(InputError {
+            diagnostics: errors,
+        });
+    }
+    Ok(Some(study))
 }
 
 /// A width of a dispersion: `1 %` of the base value, or a quantity in the base's dimension;
@@ -557,10 +564,12 @@ fn build_optimize(
 }
 
 /// What a study run gave.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Ran {
     pub counts: Counts,
     pub dir: PathBuf,
+    /// The verdicts of the study's checks (none for a shard: a slice is not judged).
+    pub checks: Vec<crate::validate::CheckResult>,
 }
 
 /// One member: its outcome, and the optimisation when the study optimises.
@@ -625,6 +634,7 @@ pub fn run_shard(
         None => reports.join(&study.name),
     };
     let mut counts = Counts::default();
+    let mut checks = Vec::new();
     crate::report::replace_folder_with(&dir, |staging| {
         let csv_file = std::fs::File::create(staging.join("study.csv"))?;
         let mut w = csv::Writer::from_writer(std::io::BufWriter::new(csv_file));
@@ -659,14 +669,6 @@ pub fn run_shard(
             .map_err(|e| std::io::Error::other(e.to_string()))?;
         let file = buffered.into_inner().map_err(|e| e.into_error())?;
         file.sync_all()?;
-        if let Some(sh) = shard {
-            write_synced(
-                &staging.join("shard.json"),
-                &shard::description(study, sh, first, last),
-            )?;
-        } else {
-            finish(study, staging, &samples, &counts)?;
-        }
         if let Some(s) = study
             .sensitivity
             .as_ref()
@@ -684,9 +686,21 @@ pub fn run_shard(
                 .map_err(|e| std::io::Error::other(e.to_string()))?;
             f.sync_all()?;
         }
+        if let Some(sh) = shard {
+            write_synced(
+                &staging.join("shard.json"),
+                &shard::description(study, sh, first, last),
+            )?;
+        } else {
+            checks = finish(study, staging, &samples, &counts)?;
+        }
         Ok(())
     })?;
-    Ok(Ran { counts, dir })
+    Ok(Ran {
+        counts,
+        dir,
+        checks,
+    })
 }
 
 fn write_synced(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
@@ -695,14 +709,15 @@ fn write_synced(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     f.sync_all()
 }
 
-/// The files a whole study adds to its `study.csv`: `monte_carlo.csv` (from the samples'
-/// results) and `summary.json`.
+/// The files a whole study adds to its `study.csv` (and `sensitivity.csv`): `monte_carlo.csv`
+/// (from the samples' results), the figures and `summary.json` with the verdicts of the
+/// study's checks, which it returns.
 fn finish(
     study: &Study,
     staging: &Path,
     samples: &[Vec<f64>],
     counts: &Counts,
-) -> std::io::Result<()> {
+) -> std::io::Result<Vec<crate::validate::CheckResult>> {
     if study.monte_carlo.is_some() {
         let mut w = csv::Writer::from_writer(Vec::new());
         w.write_record(monte_carlo::HEADER)?;
@@ -714,15 +729,28 @@ fn finish(
             .map_err(|e| std::io::Error::other(e.to_string()))?;
         write_synced(&staging.join("monte_carlo.csv"), &bytes)?;
     }
-    if let Some(chart) = figure::sweep_chart(study, &staging.join("study.csv"))? {
+    for chart in figures(study, staging)? {
         for (name, bytes) in crate::report::figures::rendered(&chart)? {
             write_synced(&staging.join(name), &bytes)?;
         }
     }
-    let mut json = serde_json::to_string_pretty(&output::summary(study, counts))
+    let checks = expect::judge(study, staging)?;
+    let mut json = serde_json::to_string_pretty(&output::summary(study, counts, &checks))
         .map_err(std::io::Error::other)?;
     json.push('\n');
-    write_synced(&staging.join("summary.json"), json.as_bytes())
+    write_synced(&staging.join("summary.json"), json.as_bytes())?;
+    Ok(checks)
+}
+
+/// The figures of `study` from its output files in `dir`: a sweep's result against its last
+/// axis, a sensitivity's tornadoes, a Monte Carlo's histograms and impact scatter.
+pub fn figures(study: &Study, dir: &Path) -> std::io::Result<Vec<crate::report::figures::Chart>> {
+    let mut charts: Vec<_> = figure::sweep_chart(study, &dir.join("study.csv"))?
+        .into_iter()
+        .collect();
+    charts.extend(charts::tornadoes(study, dir)?);
+    charts.extend(charts::monte_carlo(study, dir)?);
+    Ok(charts)
 }
 
 /// Combine the shards of `study` under `reports` into `reports/<name>/`, the same files a
@@ -744,6 +772,7 @@ pub fn merge(study: &Study, reports: &Path) -> Result<Ran, String> {
     let status_column = header.len() - 3;
     let warnings_column = header.len() - 1;
     let mut samples: Vec<Vec<f64>> = vec![Vec::new(); study.results.len()];
+    let mut checks = Vec::new();
     crate::report::replace_folder_with(&dir, |staging| {
         let csv_file = std::fs::File::create(staging.join("study.csv"))?;
         let mut w = csv::Writer::from_writer(std::io::BufWriter::new(csv_file));
@@ -783,13 +812,13 @@ pub fn merge(study: &Study, reports: &Path) -> Result<Ran, String> {
             .map_err(|e| std::io::Error::other(e.to_string()))?;
         let file = buffered.into_inner().map_err(|e| e.into_error())?;
         file.sync_all()?;
-        finish(study, staging, &samples, &counts)?;
         if let Some(first) = shards.first()
             && study.sensitivity.is_some()
         {
             let bytes = std::fs::read(first.join("sensitivity.csv"))?;
             write_synced(&staging.join("sensitivity.csv"), &bytes)?;
         }
+        checks = finish(study, staging, &samples, &counts)?;
         Ok(())
     })
     .map_err(|e| format!("study {}: {}", study.name, crate::files::plain_io_error(&e)))?;
@@ -801,5 +830,9 @@ pub fn merge(study: &Study, reports: &Path) -> Result<Ran, String> {
             study.members
         ));
     }
-    Ok(Ran { counts, dir })
+    Ok(Ran {
+        counts,
+        dir,
+        checks,
+    })
 }

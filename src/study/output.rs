@@ -4,6 +4,7 @@
 use super::Study;
 use super::member::{Outcome, Status};
 use super::optimize::Found;
+use crate::validate::CheckResult;
 use serde_json::{Value, json};
 
 /// A number as written in `study.csv`: shortest round-trip form; empty when not available.
@@ -102,8 +103,8 @@ impl Counts {
     }
 }
 
-/// The `study` section of `summary.json`.
-pub fn summary(study: &Study, counts: &Counts) -> Value {
+/// The `study` section of `summary.json`, with the verdicts of the study's checks.
+pub fn summary(study: &Study, counts: &Counts, checks: &[CheckResult]) -> Value {
     let axes: Vec<Value> = study
         .axes
         .iter()
@@ -167,6 +168,7 @@ pub fn summary(study: &Study, counts: &Counts) -> Value {
                     },
                 })).collect::<Vec<_>>(),
             })),
+            "expect": checks.iter().map(crate::report::summary::check_json).collect::<Vec<_>>(),
             "outputs": if study.monte_carlo.is_some() { vec!["study.csv", "monte_carlo.csv"] } else if study.sensitivity.is_some() { vec!["study.csv", "sensitivity.csv"] } else { vec!["study.csv"] },
         }
     })

@@ -26,3 +26,14 @@ study:
   results:
     - range@impact [m]
     - altitude@max [m]
+  expect:
+    - id: optimum-theta
+      optimum: theta
+      reference: 45 deg
+      tolerance: 1.0e-6 deg
+      source: "closed form: R = v^2 sin(2 theta) / g is largest at theta = 45 deg"
+    - id: maximum-range
+      result: range@impact [m]
+      reference: 101971.62129779283 m
+      tolerance: 1.0e-7 %
+      source: "closed form: R_max = v^2 / g, v = 1000 m/s, g = 9.80665 m/s^2"

@@ -1,6 +1,8 @@
 # Section II's vertical vacuum flight with V_e dispersed normally (sigma 1 %): the burnout
 # velocity V_b = V_e ln(m0 / m_s) - g m_p / mdot is linear in V_e, so it is normal with
-# sigma = 0.01 V_e ln(m0 / m_s).
+# sigma = 0.01 V_e ln(m0 / m_s): mean 6466.62 ft/s, sigma 77.536 ft/s. The checks allow four
+# standard errors of each estimate at N = 400: sigma / sqrt(N) = 3.88 ft/s for the mean,
+# sigma / sqrt(2 N) = 2.74 ft/s for the standard deviation.
 name: vacuum-vertical-monte-carlo
 vehicle:
   name: Section II vacuum rocket
@@ -28,3 +30,16 @@ study:
       - set: propulsion.segments[0].thrust.exhaust_velocity
         name: V_e
         normal: 1 %
+  expect:
+    - id: mean-burnout-velocity
+      result: velocity@burnout [ft/s]
+      statistic: mean
+      reference: 6466.6229176018105 ft/s
+      tolerance: 15.5 ft/s
+      source: "closed form: V_b = V_e ln(m0/m_s) - g m_p / mdot"
+    - id: std-burnout-velocity
+      result: velocity@burnout [ft/s]
+      statistic: std
+      reference: 77.53584859859028 ft/s
+      tolerance: 11 ft/s
+      source: "closed form: sigma = 0.01 V_e ln(m0/m_s), linear in V_e"

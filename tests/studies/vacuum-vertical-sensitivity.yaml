@@ -29,3 +29,14 @@ study:
       - set: vehicle.mass.propellant
         name: m_p
     step: 0.01
+  expect:
+    - id: elasticity-to-ve
+      elasticity: { result: "velocity@burnout [ft/s]", field: V_e }
+      reference: 1.1990160797460718
+      tolerance: 1.0e-6
+      source: "closed form: V_e ln(m0/m_s) / V_b"
+    - id: elasticity-to-mp
+      elasticity: { result: "velocity@burnout [ft/s]", field: m_p }
+      reference: 0.4981020385424492
+      tolerance: 1.0e-6
+      source: "closed form: m_p (V_e / m0 - g / mdot) / V_b"

@@ -46,3 +46,18 @@ study:
           - phases[1].guidance.constant_flight_path_angle
         name: theta
     step: 0.01
+  # The base of the sensitivity is Fig. 24's trajectory: its numbers are checked as in
+  # horizontal-a-case-i.yaml (the base row of study.csv).
+  expect:
+    - id: range-at-impact
+      result: range@impact [ft]
+      reference: 1384000 ft
+      tolerance: 0.5 %
+      source: "Section VIII: 'The range at impact is 1,384,000 ft. or approximately 262 miles'"
+      note: "theta was chosen to give this range, so this check passes by construction"
+    - id: burnout-velocity
+      result: velocity@burnout [ft/s]
+      reference: 6360 ft/s
+      tolerance: 0.5 %
+      source: "Section VIII: 'maximum velocity reached is 6360 feet per second at the end of burning'"
+      note: "no climb angle gives both this and the stated range; the build-up's drag is about twice Fig. 11's"

@@ -11,6 +11,9 @@ pub const HEIGHT: u32 = 720;
 pub struct Axis {
     pub label: String,
     pub range: Option<(f64, f64)>,
+    /// Names of the positions 1, 2, ... (a ranked bar chart's rows), printed instead of
+    /// numbers; empty for a numeric axis. Only the vertical axis uses them.
+    pub categories: Vec<String>,
 }
 
 impl Axis {
@@ -18,7 +21,13 @@ impl Axis {
         Axis {
             label: label.into(),
             range: None,
+            categories: Vec::new(),
         }
+    }
+    /// Name the positions 1..=n (the first name at 1, drawn at the bottom).
+    pub fn categories(mut self, names: Vec<String>) -> Self {
+        self.categories = names;
+        self
     }
     pub fn range(mut self, low: f64, high: f64) -> Self {
         self.range = Some((low, high));
@@ -34,6 +43,11 @@ pub enum Line {
     Dashed,
     /// Closed outline (a planform): the last point joins the first.
     Outline,
+    /// Filled closed shapes (bars), one per run of finite points: a non-finite point
+    /// separates two bars.
+    Filled,
+    /// Points only (a scatter), unjoined.
+    Points,
 }
 
 /// Which vertical axis a series is read on.
@@ -229,6 +243,12 @@ impl Chart {
         );
         if let Some(y2) = &self.y2 {
             out.push_str(&format!("y2: {}\n", y2.label));
+        }
+        if !self.y.categories.is_empty() {
+            out.push_str(&format!(
+                "y categories: {}\n",
+                self.y.categories.join(" | ")
+            ));
         }
         for s in &self.series {
             out.push_str(&format!("series {}\n", s.label));

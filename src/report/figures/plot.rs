@@ -62,15 +62,16 @@ pub fn draw_plot<DB: DrawingBackend>(
 ) -> Result<(), String> {
     let (w, h) = area.dim_in_pixel();
     let right = if chart.y2.is_some() { Y_LABEL_AREA } else { 30 };
+    let left = y_label_area(area, chart);
     let plot_px = (
-        w.saturating_sub(Y_LABEL_AREA + right + 20).max(1),
+        w.saturating_sub(left + right + 20).max(1),
         h.saturating_sub(X_LABEL_AREA + 20).max(1),
     );
     let [x, y, y2] = ranges(chart, plot_px);
     let mut ctx = ChartBuilder::on(area)
         .margin(10)
         .x_label_area_size(X_LABEL_AREA)
-        .y_label_area_size(Y_LABEL_AREA)
+        .y_label_area_size(left)
         .right_y_label_area_size(right)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)
         .map_err(err)?
@@ -86,8 +87,28 @@ pub fn draw_plot<DB: DrawingBackend>(
         )?;
     }
     for s in &chart.series {
-        for run in finite_runs(&s.points, s.line == Line::Outline) {
+        for run in finite_runs(&s.points, matches!(s.line, Line::Outline | Line::Filled)) {
             let style = color(s.color).stroke_width(2);
+            if s.line == Line::Points {
+                let dots = run
+                    .iter()
+                    .map(|&p| Circle::new(p, 3, color(s.color).mix(0.6).filled()));
+                match s.side {
+                    Side::Left => ctx.draw_series(dots).map(|_| ()),
+                    Side::Right => ctx.draw_secondary_series(dots).map(|_| ()),
+                }
+                .map_err(err)?;
+                continue;
+            }
+            if s.line == Line::Filled {
+                let fill = color(s.color).mix(0.55).filled();
+                let bar = std::iter::once(Polygon::new(run.clone(), fill));
+                match s.side {
+                    Side::Left => ctx.draw_series(bar).map(|_| ()),
+                    Side::Right => ctx.draw_secondary_series(bar).map(|_| ()),
+                }
+                .map_err(err)?;
+            }
             match (s.side, s.line) {
                 (Side::Right, Line::Dashed) => ctx
                     .draw_secondary_series(DashedLineSeries::new(run, 9, 6, style))
@@ -110,16 +131,54 @@ pub fn draw_plot<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Pixels of the left label area: the default, or wide enough for the longest category.
+fn y_label_area<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, chart: &Chart) -> u32 {
+    let font = TextStyle::from((FAMILY, LABEL_SIZE).into_font());
+    let widest = chart
+        .y
+        .categories
+        .iter()
+        .filter_map(|c| area.estimate_text_size(c, &font).ok())
+        .map(|(w, _)| w + 24)
+        .max()
+        .unwrap_or(0);
+    widest.clamp(Y_LABEL_AREA, 420)
+}
+
+/// The tick label of `v` on the vertical axis: its category at a whole position, else none;
+/// a number on a numeric axis.
+fn y_tick(chart: &Chart, v: f64) -> String {
+    if chart.y.categories.is_empty() {
+        return format_tick(v);
+    }
+    let k = v.round();
+    if (v - k).abs() > 1e-6 || k < 1.0 {
+        return String::new();
+    }
+    chart
+        .y
+        .categories
+        .get(k as usize - 1)
+        .cloned()
+        .unwrap_or_default()
+}
+
 fn draw_axes<DB: DrawingBackend>(ctx: &mut Plot<'_, DB>, chart: &Chart) -> Result<(), String> {
     let label = (FAMILY, LABEL_SIZE).into_font();
     let desc = (FAMILY, LABEL_SIZE + 2.0).into_font();
+    let y_labels = if chart.y.categories.is_empty() {
+        10
+    } else {
+        chart.y.categories.len() + 1
+    };
     ctx.configure_mesh()
         .x_desc(chart.x.label.as_str())
         .y_desc(chart.y.label.as_str())
         .label_style(label.clone())
         .axis_desc_style(desc.clone())
+        .y_labels(y_labels)
         .x_label_formatter(&|v| format_tick(*v))
-        .y_label_formatter(&|v| format_tick(*v))
+        .y_label_formatter(&|v| y_tick(chart, *v))
         .light_line_style(RGBColor(238, 238, 238))
         .bold_line_style(RGBColor(205, 205, 205))
         .draw()

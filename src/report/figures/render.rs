@@ -101,6 +101,21 @@ fn draw_legend<DB: DrawingBackend>(bands: &Bands<DB>, chart: &Chart) -> DrawResu
                 .legend
                 .draw(&DashedPathElement::new(sample, 6, 4, stroke))
                 .map_err(err)?,
+            Line::Points => bands
+                .legend
+                .draw(&Circle::new(
+                    (entry.x + layout::LEGEND_SAMPLE / 2, y),
+                    4,
+                    color(s.color).filled(),
+                ))
+                .map_err(err)?,
+            Line::Filled => bands
+                .legend
+                .draw(&Rectangle::new(
+                    [(entry.x, y - 6), (entry.x + layout::LEGEND_SAMPLE, y + 6)],
+                    color(s.color).mix(0.55).filled(),
+                ))
+                .map_err(err)?,
             _ => bands
                 .legend
                 .draw(&PathElement::new(sample, stroke))

@@ -16,6 +16,44 @@ struct Reference {
     tolerance: Tolerance,
 }
 
+/// A reference in SI, its unit and the unit's SI factor.
+pub type ParsedReference = (f64, String, f64);
+
+/// A reference value and its tolerance as written, parsed for a quantity of `dimension`:
+/// the reference in SI with its unit (the SI unit when it has none) and factor, and the
+/// tolerance (`<p> %` relative, else absolute in the dimension, never negative); each with
+/// its message when it is refused. The scenario's checks and a study's `expect` share it.
+pub fn parse_reference(
+    reference: &str,
+    tolerance: &str,
+    dimension: units::Dimension,
+) -> (Result<ParsedReference, String>, Result<Tolerance, String>) {
+    let reference = units::parse_dimensioned(reference, dimension).map(|(si, unit, factor)| {
+        let unit = if unit.is_empty() {
+            units::si_unit(dimension).to_string()
+        } else {
+            unit
+        };
+        (si, unit, factor)
+    });
+    let tol_text = tolerance.trim();
+    let tolerance = if let Some(percent) = tol_text.strip_suffix('%') {
+        match percent.trim().parse::<f64>() {
+            Ok(p) if p.is_finite() && p >= 0.0 => Ok(Tolerance::Relative(p / 100.0)),
+            _ => Err(format!("'{tol_text}' is not a percentage >= 0")),
+        }
+    } else {
+        match units::parse_dimensioned(tol_text, dimension) {
+            Ok((si, _, _)) if si >= 0.0 => Ok(Tolerance::Absolute(si)),
+            Ok(_) => Err("must not be negative".to_string()),
+            Err(msg) => Err(format!(
+                "{msg} (or a percentage of the reference, e.g. '0.5 %')"
+            )),
+        }
+    };
+    (reference, tolerance)
+}
+
 fn build_reference(
     c: &mut Collector,
     path: &str,
@@ -23,54 +61,28 @@ fn build_reference(
     tolerance: &Spanned<String>,
     dimension: units::Dimension,
 ) -> Reference {
-    let (si, unit, unit_factor) = match units::parse_dimensioned(&reference.value, dimension) {
-        Ok(r) => r,
-        Err(msg) => {
-            c.error(
-                Some(reference.referenced),
-                &format!("{path}.reference"),
-                msg,
-            );
-            (f64::NAN, String::new(), 1.0)
-        }
-    };
-    let tol_text = tolerance.value.trim();
-    let tol_at = Some(tolerance.referenced);
-    let tol_path = format!("{path}.tolerance");
-    let tolerance = if let Some(percent) = tol_text.strip_suffix('%') {
-        match percent.trim().parse::<f64>() {
-            Ok(p) if p.is_finite() && p >= 0.0 => Tolerance::Relative(p / 100.0),
-            _ => {
-                c.error(
-                    tol_at,
-                    &tol_path,
-                    format!("'{tol_text}' is not a percentage >= 0"),
-                );
-                Tolerance::Relative(0.0)
-            }
-        }
-    } else {
-        match units::parse_dimensioned(tol_text, dimension) {
-            Ok((si, _, _)) if si >= 0.0 => Tolerance::Absolute(si),
-            Ok(_) => {
-                c.error(tol_at, &tol_path, "must not be negative");
-                Tolerance::Absolute(0.0)
-            }
-            Err(msg) => {
-                c.error(
-                    tol_at,
-                    &tol_path,
-                    format!("{msg} (or a percentage of the reference, e.g. '0.5 %')"),
-                );
-                Tolerance::Absolute(0.0)
-            }
-        }
-    };
-    let unit = if unit.is_empty() {
-        units::si_unit(dimension).to_string()
-    } else {
-        unit
-    };
+    let (parsed, tol) = parse_reference(&reference.value, &tolerance.value, dimension);
+    let (si, unit, unit_factor) = parsed.unwrap_or_else(|msg| {
+        c.error(
+            Some(reference.referenced),
+            &format!("{path}.reference"),
+            msg,
+        );
+        (f64::NAN, units::si_unit(dimension).to_string(), 1.0)
+    });
+    let tolerance = tol.unwrap_or_else(|msg| {
+        let fallback = if tolerance.value.trim().ends_with('%') {
+            Tolerance::Relative(0.0)
+        } else {
+            Tolerance::Absolute(0.0)
+        };
+        c.error(
+            Some(tolerance.referenced),
+            &format!("{path}.tolerance"),
+            msg,
+        );
+        fallback
+    });
     Reference {
         si,
         unit,

@@ -3,6 +3,7 @@
 //! `checks`.
 
 mod checks;
+pub use checks::parse_reference;
 mod environment;
 mod phases;
 mod plots;
@@ -285,7 +286,7 @@ fn build(
     let mut c = Collector::new(file);
     let models = scenario.checks.iter().filter_map(|ch| match &ch.measure {
         Measure::Model(q) => Some(q),
-        Measure::Run { .. } => None,
+        Measure::Run { .. } | Measure::Study(_) => None,
     });
     for (k, (q, at)) in models.zip(audit_places).enumerate() {
         if let Err(e) = crate::audit::evaluate(q, &scenario) {

@@ -1,0 +1,26 @@
+# a study check on a sweep of two varied axes names one of them only, and takes no best
+name: expect-several-members
+vehicle:
+  name: shot
+  body: { length: 1 m, diameter: 0.1 m }
+  mass: { structure: 1 kg, propellant: 0 kg }
+  aerodynamics: { reference_area: 0.01 m^2 }
+atmosphere: vacuum
+earth: { shape: flat, gravity: constant }
+initial: { velocity: 1000 m/s, flight_path_angle: 30 deg }
+phases:
+  - name: flight
+    guidance: ballistic
+    until: [ impact ]
+study:
+  sweep:
+    - set: initial.velocity
+      name: speed
+      values: [500 m/s, 1000 m/s]
+    - set: initial.flight_path_angle
+      name: theta
+      values: [30 deg, 45 deg]
+  results:
+    - range@impact [m]
+  expect:
+    - { id: one, result: "range@impact [m]", member: { speed: 500 m/s }, reference: 1 m, tolerance: 1 %, source: "test" }

@@ -1,0 +1,26 @@
+# a study check names a field the optimiser does not vary (a typo)
+name: expect-unknown-optimum-field
+vehicle:
+  name: shot
+  body: { length: 1 m, diameter: 0.1 m }
+  mass: { structure: 1 kg, propellant: 0 kg }
+  aerodynamics: { reference_area: 0.01 m^2 }
+atmosphere: vacuum
+earth: { shape: flat, gravity: constant }
+initial: { velocity: 1000 m/s, flight_path_angle: 30 deg }
+phases:
+  - name: flight
+    guidance: ballistic
+    until: [ impact ]
+study:
+  optimize:
+    maximize: range@impact [m]
+    over:
+      - set: initial.flight_path_angle
+        name: theta
+        min: 10 deg
+        max: 80 deg
+  results:
+    - range@impact [m]
+  expect:
+    - { id: best, optimum: thetta, reference: 45 deg, tolerance: 1 deg, source: "test" }

@@ -1,0 +1,26 @@
+# a study check names a result the study does not report (a typo)
+name: expect-unknown-result
+vehicle:
+  name: shot
+  body: { length: 1 m, diameter: 0.1 m }
+  mass: { structure: 1 kg, propellant: 0 kg }
+  aerodynamics: { reference_area: 0.01 m^2 }
+atmosphere: vacuum
+earth: { shape: flat, gravity: constant }
+initial: { velocity: 1000 m/s, flight_path_angle: 30 deg }
+phases:
+  - name: flight
+    guidance: ballistic
+    until: [ impact ]
+study:
+  optimize:
+    maximize: range@impact [m]
+    over:
+      - set: initial.flight_path_angle
+        name: theta
+        min: 10 deg
+        max: 80 deg
+  results:
+    - range@impact [m]
+  expect:
+    - { id: best, result: "rnage@impact [m]", reference: 1 m, tolerance: 1 %, source: "test" }
