@@ -624,12 +624,21 @@ fn write_figures_and_pdf(
     tally: &Tally,
 ) -> std::io::Result<Vec<String>> {
     let drawn = report::write_thesis_figures(&reports.join("figures"), scenarios, outcomes)?;
+    let (mut studies, mut study_notes) = (Vec::new(), Vec::new());
+    for f in study::in_report::bundled(scenarios) {
+        match study::in_report::section(&f, &load_options(false), reports) {
+            Ok(s) => studies.push(s),
+            Err(note) => study_notes.push(note),
+        }
+    }
     let info = report::pdf::ReportInfo {
         version: env!("CARGO_PKG_VERSION").to_string(),
         date: report_date(),
         revision: git(&["rev-parse", "--short=12", "HEAD"]),
         tally: tally.closing_line(),
         notes: drawn.notes.clone(),
+        studies,
+        study_notes,
     };
     report::write_pdf_report(&reports.join("report.pdf"), &info, outcomes, &drawn.charts)?;
     Ok(drawn.notes)

@@ -8,6 +8,7 @@ use wingrange::report::figures::chart::{HEIGHT, WIDTH};
 use wingrange::report::figures::thesis::{self, Figures};
 use wingrange::report::figures::{Chart, render, scenario};
 use wingrange::report::pdf::{self, ReportInfo};
+use wingrange::study;
 use wingrange::suite::{self, Outcome};
 
 /// Points kept per series in the snapshots.
@@ -56,10 +57,63 @@ fn scenario_charts() -> Vec<Chart> {
     scenario::charts(&o.scenario.name, &scenario::caption(&o.scenario), traj)
 }
 
+/// The test studies (a sweep with checks, a sensitivity, a Monte Carlo), run once into a
+/// temporary reports folder: their figures and their report sections.
+fn studies() -> &'static (Vec<Chart>, Vec<pdf::StudySection>) {
+    static STUDIES: OnceLock<(Vec<Chart>, Vec<pdf::StudySection>)> = OnceLock::new();
+    STUDIES.get_or_init(|| {
+        let reports =
+            std::env::temp_dir().join(format!("wingrange-figures-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&reports);
+        let options = wingrange::scenario::LoadOptions::confined_to_current_dir();
+        let (mut charts, mut sections) = (Vec::new(), Vec::new());
+        for file in [
+            "tests/studies/vacuum-ballistic-checks.yaml",
+            "tests/studies/vacuum-vertical-sensitivity.yaml",
+            "tests/studies/vacuum-vertical-monte-carlo.yaml",
+        ] {
+            let s = match study::load(Path::new(file), &options) {
+                Ok(Some(s)) => s,
+                other => panic!("{file}: {other:?}"),
+            };
+            let ran = study::run(&s, &options, 2, &reports).unwrap_or_else(|e| panic!("{e}"));
+            charts.extend(study::figures(&s, &ran.dir).unwrap_or_else(|e| panic!("{e}")));
+            sections.push(
+                study::in_report::section(Path::new(file), &options, &reports)
+                    .unwrap_or_else(|e| panic!("{e}")),
+            );
+        }
+        let _ = std::fs::remove_dir_all(&reports);
+        (charts, sections)
+    })
+}
+
 fn all_charts() -> Vec<Chart> {
     let mut charts = figures().charts.clone();
     charts.extend(scenario_charts());
+    charts.extend(studies().0.iter().cloned());
     charts
+}
+
+#[test]
+fn study_figures_are_drawn_and_their_data_match_their_snapshot() {
+    let slugs: Vec<&str> = studies().0.iter().map(|c| c.slug.as_str()).collect();
+    assert_eq!(
+        slugs,
+        [
+            "range-impact-m-against-theta",
+            "tornado-velocity-burnout-ft-s",
+            "histogram-velocity-burnout-ft-s",
+            "histogram-altitude-burnout-ft",
+            "scatter-velocity-burnout-ft-s-altitude-burnout-ft",
+        ]
+    );
+    let text: String = studies()
+        .0
+        .iter()
+        .map(|c| c.data_text(SNAPSHOT_POINTS))
+        .collect();
+    snapshot_settings().bind(|| insta::assert_snapshot!("figures__studies", text));
 }
 
 #[test]
@@ -196,6 +250,8 @@ fn report_pdf() -> Vec<u8> {
         revision: Some("abcdef".into()),
         tally: "1 passed, 2 failed, 3 errata".into(),
         notes: figures().notes.clone(),
+        studies: studies().1.clone(),
+        study_notes: vec!["study x: no results".into()],
     };
     pdf::render(&info, outcomes(), &figures().charts).unwrap_or_else(|e| panic!("{e}"))
 }
@@ -229,6 +285,15 @@ fn the_pdf_parses_and_holds_the_validation_rows_and_the_tally() {
         }
     }
     assert!(flat.contains("zero-lift-drag-m8"), "no Fig. 11 check row");
+    for row in [
+        "Study vacuum-ballistic-checks",
+        "vacuum-ballistic-checks / deliberately-wrong",
+        "vacuum-vertical-sensitivity / elasticity-to-ve",
+        "vacuum-vertical-monte-carlo / mean-burnout-velocity",
+        "Not included: study x: no results",
+    ] {
+        assert!(flat.contains(row), "no '{row}' in the studies' pages");
+    }
     assert!(flat.contains("Errata"), "no errata section");
 }
 

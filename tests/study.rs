@@ -373,6 +373,8 @@ fn study_checks_have_verdicts_a_tally_and_an_exit_code_and_a_merge_judges_alike(
     let one_arg = one.display().to_string();
     let (code, out, err) = wingrange(&["run", file, "--reports", &one_arg, "--jobs", "2"]);
     assert_eq!(code, 1, "a failed study check exits 1:\n{out}{err}");
+    // Standard output is a pipe here, not a terminal: no progress bar.
+    assert!(!out.contains('\r') && !out.contains("ETA"), "{out:?}");
     let lines = verdict_lines(&out);
     for (k, (verdict, id)) in [
         ("pass", "best-range"),

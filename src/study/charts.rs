@@ -5,7 +5,7 @@
 
 use super::Study;
 use super::figure::slug;
-use crate::report::figures::{Axis, Chart, Line, MarkKind};
+use crate::report::figures::{Axis, Chart, Line};
 use crate::units::significant;
 use std::path::Path;
 
@@ -170,22 +170,21 @@ fn histogram(study: &Study, label: &str, values: &[f64]) -> Chart {
         Axis::new(label.to_string()),
         Axis::new("samples per bin").range(0.0, top * 1.15),
     )
-    .styled(format!("{bins} bins"), bars, Line::Filled, 0)
-    .mark(
-        stats.mean,
-        top * 1.05,
-        format!("mean {}", significant(stats.mean, 5)),
-        MarkKind::Computed,
-    );
-    for (x, name) in [(stats.p5, "5 %"), (stats.p50, "50 %"), (stats.p95, "95 %")] {
+    .styled(format!("{bins} bins"), bars, Line::Filled, 0);
+    for (x, name) in [
+        (stats.p5, "5 %"),
+        (stats.mean, "mean"),
+        (stats.p50, "50 %"),
+        (stats.p95, "95 %"),
+    ] {
         chart.markers.push(crate::report::figures::chart::Marker {
             x,
             label: format!("{name}: {}", significant(x, 5)),
         });
     }
     chart.caption(format!(
-        "Study {} ({}): seed {}, standard deviation {}; the dashed lines are the 5, 50 and 95 % \
-         percentiles (linear between order statistics), the dot the mean.",
+        "Study {} ({}): seed {}, standard deviation {}; the dashed lines are the mean and the 5, \
+         50 and 95 % percentiles (linear between order statistics).",
         study.name,
         study.file.display(),
         study.monte_carlo.as_ref().map_or(0, |m| m.seed),

@@ -79,13 +79,18 @@ pub fn sweep_chart(study: &Study, csv_file: &Path) -> std::io::Result<Option<Cha
         } else {
             label
         };
+        // The best point's value goes into the legend: labels on the plot would collide.
+        let name = match best {
+            Some((x, _)) => format!("{name} (best {x} {})", unit.1),
+            None => name,
+        };
         chart = chart.line(name, points);
         if let Some((x, y)) = best {
-            chart = chart.mark(x, y, format!("{x} {}", unit.1), MarkKind::Computed);
+            chart = chart.mark(x, y, "", MarkKind::Computed);
         }
     }
     Ok(Some(chart.caption(format!(
-        "Study {} ({}): one line per {}; the dot marks each line's largest value on the sweep's grid.",
+        "Study {} ({}): one line per {}; the dot marks each line's largest value on the sweep's grid (its abscissa in the legend).",
         study.name,
         study.file.display(),
         if group_cols.is_empty() { "study".to_string() } else {

@@ -13,11 +13,13 @@ pub mod charts;
 pub mod expect;
 pub mod figure;
 pub mod file;
+pub mod in_report;
 pub mod member;
 pub mod monte_carlo;
 pub mod optimize;
 pub mod output;
 pub mod paths;
+pub mod progress;
 pub mod sensitivity;
 pub mod shard;
 pub mod sweep;
@@ -635,7 +637,9 @@ pub fn run_shard(
     };
     let mut counts = Counts::default();
     let mut checks = Vec::new();
-    crate::report::replace_folder_with(&dir, |staging| {
+    use std::io::IsTerminal as _;
+    let bar = progress::Progress::new(&study.name, last - first, std::io::stdout().is_terminal());
+    let written = crate::report::replace_folder_with(&dir, |staging| {
         let csv_file = std::fs::File::create(staging.join("study.csv"))?;
         let mut w = csv::Writer::from_writer(std::io::BufWriter::new(csv_file));
         w.write_record(output::header(study))?;
@@ -648,7 +652,11 @@ pub fn run_shard(
             let rows: Vec<(Outcome, Option<Found>)> = pool.install(|| {
                 (start..end)
                     .into_par_iter()
-                    .map(|i| compute(study, options, i))
+                    .map(|i| {
+                        let row = compute(study, options, i);
+                        bar.tick();
+                        row
+                    })
                     .collect()
             });
             for (k, (outcome, found)) in rows.iter().enumerate() {
@@ -695,7 +703,9 @@ pub fn run_shard(
             checks = finish(study, staging, &samples, &counts)?;
         }
         Ok(())
-    })?;
+    });
+    bar.finish();
+    written?;
     Ok(Ran {
         counts,
         dir,

@@ -23,6 +23,7 @@ phases:
 study:
   results:
     - velocity@burnout [ft/s]
+    - altitude@burnout [ft]
   monte_carlo:
     samples: 400
     seed: 1949

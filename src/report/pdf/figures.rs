@@ -14,7 +14,8 @@ pub fn figure_pages(
     pages.heading("Figures", 16.0);
     pages.paragraph(
         "The thesis's figures redrawn from wingrange's models and runs (the thesis's curves did not \
-         survive); open circles are the thesis's stated numbers, filled dots wingrange's.",
+         survive), then the studies' figures; open circles are the thesis's stated numbers, filled \
+         dots wingrange's.",
         9.0,
     );
     for c in charts {

@@ -5,8 +5,11 @@
 
 mod figures;
 mod layout;
+mod studies;
 mod table;
 mod text;
+
+pub use studies::{StudySection, Table};
 
 use crate::report::figures::Chart;
 use crate::suite::Outcome;
@@ -24,6 +27,10 @@ pub struct ReportInfo {
     pub tally: String,
     /// Notes on figures that could not be drawn.
     pub notes: Vec<String>,
+    /// The studies shown (those whose results are in the reports folder).
+    pub studies: Vec<StudySection>,
+    /// Notes on studies that are not shown (no results yet, or results of another version).
+    pub study_notes: Vec<String>,
 }
 
 /// The PDF bytes.
@@ -38,7 +45,10 @@ pub fn render(
     layout::title_page(&mut pages, info, outcomes);
     table::validation_table(&mut pages, outcomes, &info.tally);
     table::errata(&mut pages, outcomes);
-    figures::figure_pages(&mut pages, charts, &info.notes)?;
+    studies::study_pages(&mut pages, &info.studies, &info.study_notes);
+    let mut all = charts.to_vec();
+    all.extend(studies::charts(&info.studies));
+    figures::figure_pages(&mut pages, &all, &info.notes)?;
     pages.finish();
     doc.set_metadata(metadata(info));
     doc.finish()
