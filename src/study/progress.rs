@@ -1,5 +1,7 @@
 //! A study's progress bar (indicatif): members done, rate and time left, drawn only when
 //! standard output is a terminal, so that piped or redirected output holds the results alone.
+//! It is drawn on standard error: the console lines hold standard output's lock while the
+//! members run on other threads, which tick the bar.
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -7,13 +9,13 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 pub struct Progress(ProgressBar);
 
 impl Progress {
-    /// A bar over `members`, drawn on standard output when `terminal` is true (the caller
+    /// A bar over `members`, drawn (on standard error) when `terminal` is true (the caller
     /// passes `std::io::stdout().is_terminal()`), else hidden.
     pub fn new(name: &str, members: usize, terminal: bool) -> Self {
         if !terminal {
             return Progress(ProgressBar::hidden());
         }
-        let bar = ProgressBar::with_draw_target(Some(members as u64), ProgressDrawTarget::stdout());
+        let bar = ProgressBar::with_draw_target(Some(members as u64), ProgressDrawTarget::stderr());
         let style = ProgressStyle::with_template(
             "{msg} [{bar:30}] {pos}/{len} members, {per_sec}, ETA {eta}",
         )
