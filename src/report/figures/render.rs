@@ -9,7 +9,7 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 /// Line colours, by series colour index (cycled).
-const PALETTE: [RGBColor; 8] = [
+const PALETTE: [RGBColor; 9] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
@@ -18,6 +18,7 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(140, 86, 75),
     RGBColor(23, 190, 207),
     RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
 ];
 
 pub fn color(index: usize) -> RGBColor {
@@ -100,6 +101,21 @@ fn draw_legend<DB: DrawingBackend>(bands: &Bands<DB>, chart: &Chart) -> DrawResu
             Line::Dashed => bands
                 .legend
                 .draw(&DashedPathElement::new(sample, 6, 4, stroke))
+                .map_err(err)?,
+            Line::Points => bands
+                .legend
+                .draw(&Circle::new(
+                    (entry.x + layout::LEGEND_SAMPLE / 2, y),
+                    4,
+                    color(s.color).filled(),
+                ))
+                .map_err(err)?,
+            Line::Filled => bands
+                .legend
+                .draw(&Rectangle::new(
+                    [(entry.x, y - 6), (entry.x + layout::LEGEND_SAMPLE, y + 6)],
+                    color(s.color).mix(0.55).filled(),
+                ))
                 .map_err(err)?,
             _ => bands
                 .legend

@@ -3,6 +3,7 @@
 //! `checks`.
 
 mod checks;
+pub use checks::parse_reference;
 mod environment;
 mod guidance;
 mod phases;
@@ -348,7 +349,7 @@ fn build(
     let mut c = Collector::new(file);
     let models = scenario.checks.iter().filter_map(|ch| match &ch.measure {
         Measure::Model(q) => Some(q),
-        Measure::Run { .. } => None,
+        Measure::Run { .. } | Measure::Study(_) => None,
     });
     for (k, (q, at)) in models.zip(audit_places).enumerate() {
         if let Err(e) = crate::audit::evaluate(q, &scenario) {

@@ -48,7 +48,7 @@ impl EventFunction for Slope<'_> {
 pub(super) fn requested(sc: &crate::scenario::Scenario) -> Vec<(QuantityName, Direction)> {
     let checks = sc.checks.iter().filter_map(|c| match &c.measure {
         crate::scenario::Measure::Run { quantity, at } => Some((*quantity, at)),
-        crate::scenario::Measure::Model(_) => None,
+        crate::scenario::Measure::Model(_) | crate::scenario::Measure::Study(_) => None,
     });
     let records = sc.records.iter().map(|r| (r.quantity, &r.at));
     let mut out = Vec::new();
