@@ -1,30 +1,11 @@
 //! Scheduled steering and the finite pitch-over: `pitch_program`, `incidence_schedule` and a
 //! phase's `pitch_over`, against closed forms and their own definitions.
 
-use std::path::Path;
-use wingrange::scenario::{Scenario, load_str};
-use wingrange::sim::{Sample, Trajectory, simulate};
+mod common;
 
-fn scenario(yaml: &str) -> Scenario {
-    match load_str(Path::new("tests/inline.yaml"), yaml) {
-        Ok(sc) => sc,
-        Err(e) => panic!("{e}"),
-    }
-}
-
-fn fly(sc: &Scenario) -> Trajectory {
-    match simulate(sc) {
-        Ok(t) => t,
-        Err(e) => panic!("{e}"),
-    }
-}
-
-fn event<'a>(t: &'a Trajectory, name: &'a str) -> &'a Sample {
-    match t.events_named(name).next() {
-        Some(e) => &e.sample,
-        None => panic!("no event {name}"),
-    }
-}
+use common::{bundled, event, fly, scenario};
+use wingrange::scenario::Scenario;
+use wingrange::sim::Sample;
 
 /// Thrust held at a fixed attitude phi in vacuum under constant gravity: the velocity vector
 /// is v0 (cos phi, sin phi) + V_e ln(m0/m) (cos phi, sin phi) - g t (0, 1), whatever the
@@ -86,10 +67,7 @@ phases:
 /// attitude linear in the phase's time between its nodes, and the node is a sample.
 #[test]
 fn a_pitch_program_flies_attitude_minus_theta_and_stops_at_its_nodes() {
-    let sc = match wingrange::scenario::load(Path::new("scenarios/whatif/a4-pitch-program.yaml")) {
-        Ok(sc) => sc,
-        Err(e) => panic!("{e}"),
-    };
+    let sc = bundled("scenarios/whatif/a4-pitch-program.yaml");
     let t = fly(&sc);
     let start = 4.0;
     let attitude = |tt: f64| {
@@ -164,24 +142,29 @@ fn an_incidence_schedule_flies_its_table_and_a_constant_one_equals_constant_inci
     assert_eq!(a.time_s, b.time_s);
 }
 
+/// Fig. 24's climb begun by a pitch-over at `rate` after the 10 s boost, then a ballistic fall.
+fn pitch_over_at(rate: &str) -> Scenario {
+    scenario(&format!(
+        "vehicle: ../scenarios/vehicles/config-a.yaml
+propulsion: ../scenarios/propulsion/case-i.yaml
+phases:
+  - {{ name: boost, guidance: vertical, until: [ {{ elapsed: 10 s }} ] }}
+  - name: climb
+    pitch_over: {{ to: 61.11 deg, rate: {rate} }}
+    guidance: {{ constant_flight_path_angle: 61.11 deg }}
+    until: [ burnout ]
+  - {{ name: coast, guidance: ballistic, until: [ impact ] }}
+"
+    ))
+}
+
 /// A pitch-over at 1.5 deg/s from the vertical: theta falls linearly, exactly, and the turn
 /// ends at the climb angle, located to 1e-9 s at 10 s + 28.89 s / 1.5; then the climb holds
 /// the angle. (At 1 deg/s the wing runs out of air at M 4.3 before the turn ends, and the run
 /// warns that the phase ended in its pitch-over.)
 #[test]
 fn a_pitch_over_at_a_rate_turns_linearly_and_ends_at_its_angle() {
-    let sc = scenario(
-        "vehicle: ../scenarios/vehicles/config-a.yaml
-propulsion: ../scenarios/propulsion/case-i.yaml
-phases:
-  - { name: boost, guidance: vertical, until: [ { elapsed: 10 s } ] }
-  - name: climb
-    pitch_over: { to: 61.11 deg, rate: 1.5 deg/s }
-    guidance: { constant_flight_path_angle: 61.11 deg }
-    until: [ burnout ]
-  - { name: glide, guidance: { max_lift_drag: {} }, until: [ impact ] }
-",
-    );
+    let sc = pitch_over_at("1.5 deg/s");
     let t = fly(&sc);
     assert!(t.events_named("climb.lift_limited").next().is_none());
     let unfinished = t.warnings.iter().any(|w| w.contains("pitch_over"));
@@ -208,12 +191,7 @@ phases:
 /// Fig. 24 what-if starts lift-limited (too slow at 10 s) and recovers.
 #[test]
 fn a_pitch_over_at_a_load_factor_pulls_that_load_once_the_wing_can() {
-    let sc =
-        match wingrange::scenario::load(Path::new("scenarios/whatif/fig24-finite-pitch-over.yaml"))
-        {
-            Ok(sc) => sc,
-            Err(e) => panic!("{e}"),
-        };
+    let sc = bundled("scenarios/whatif/fig24-finite-pitch-over.yaml");
     let t = fly(&sc);
     let limited = event(&t, "climb.lift_limited").time_s;
     let recovered = event(&t, "climb.lift_recovered").time_s;
@@ -242,18 +220,7 @@ fn a_pitch_over_at_a_load_factor_pulls_that_load_once_the_wing_can() {
 /// 61.11 deg) is not silently cut short: the run warns with the angle reached.
 #[test]
 fn a_pitch_over_unfinished_at_the_phase_end_is_a_warning() {
-    let sc = scenario(
-        "vehicle: ../scenarios/vehicles/config-a.yaml
-propulsion: ../scenarios/propulsion/case-i.yaml
-phases:
-  - { name: boost, guidance: vertical, until: [ { elapsed: 10 s } ] }
-  - name: climb
-    pitch_over: { to: 61.11 deg, rate: 1 deg/s }
-    guidance: { constant_flight_path_angle: 61.11 deg }
-    until: [ burnout ]
-  - { name: glide, guidance: ballistic, until: [ impact ] }
-",
-    );
+    let sc = pitch_over_at("1 deg/s");
     let t = fly(&sc);
     assert!(t.events_named("climb.pitch_over_end").next().is_none());
     let warned = t.warnings.iter().any(|w| {
@@ -266,12 +233,7 @@ phases:
 /// 1e-9 rad), then theta held there exactly wherever the wing can hold it.
 #[test]
 fn the_equilibrium_glide_enters_at_its_angle_and_holds_it() {
-    let sc =
-        match wingrange::scenario::load(Path::new("scenarios/whatif/fig24-equilibrium-glide.yaml"))
-        {
-            Ok(sc) => sc,
-            Err(e) => panic!("{e}"),
-        };
+    let sc = bundled("scenarios/whatif/fig24-equilibrium-glide.yaml");
     let t = fly(&sc);
     let target = (-30.0_f64).to_radians();
     let entered = event(&t, "glide.glide_entered");

@@ -1,32 +1,13 @@
 //! Winged flight (thesis Section II, Fig. 2): the guidance laws, their located mode changes,
 //! and the round-Earth terms they rest on.
 
-use std::path::Path;
+mod common;
+
+use common::{bundled, event, fly, scenario};
 use wingrange::aero::AeroModel;
 use wingrange::inspect;
-use wingrange::scenario::{Scenario, load, load_str};
-use wingrange::sim::{Sample, Trajectory, simulate};
-
-fn scenario(yaml: &str) -> Scenario {
-    match load_str(Path::new("tests/inline.yaml"), yaml) {
-        Ok(sc) => sc,
-        Err(e) => panic!("{e}"),
-    }
-}
-
-fn fly(sc: &Scenario) -> Trajectory {
-    match simulate(sc) {
-        Ok(t) => t,
-        Err(e) => panic!("{e}"),
-    }
-}
-
-fn event<'a>(t: &'a Trajectory, name: &'a str) -> &'a Sample {
-    match t.events_named(name).next() {
-        Some(e) => &e.sample,
-        None => panic!("no event {name}"),
-    }
-}
+use wingrange::scenario::Scenario;
+use wingrange::sim::Sample;
 
 fn phase_index(sc: &Scenario, name: &str) -> usize {
     sc.phases
@@ -50,10 +31,7 @@ phases:
 
 #[test]
 fn constant_flight_path_angle_holds_theta_to_1e_9_rad_while_lift_is_available() {
-    let sc = match load(Path::new("scenarios/thesis/horizontal-a-case-i.yaml")) {
-        Ok(sc) => sc,
-        Err(e) => panic!("{e}"),
-    };
+    let sc = bundled("scenarios/thesis/horizontal-a-case-i.yaml");
     let t = fly(&sc);
     let climb = phase_index(&sc, "climb");
     let target = 61.11_f64.to_radians();

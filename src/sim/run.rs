@@ -29,6 +29,21 @@ mod dense;
 mod extrema;
 mod pad;
 
+/// The accepted points of `leg`, its last one replaced by `end` when the leg stopped at a
+/// located event (the step past it is not part of the flight).
+fn leg_points(leg: &Leg, end: Option<(f64, StateVector)>) -> Vec<(f64, StateVector)> {
+    let steps = leg.states.len() - usize::from(end.is_some());
+    let mut points: Vec<(f64, StateVector)> = leg
+        .times
+        .iter()
+        .copied()
+        .zip(leg.states.iter().copied())
+        .take(steps)
+        .collect();
+    points.extend(end);
+    points
+}
+
 /// Why a leg stopped.
 enum LegStop {
     /// At the leg's planned end time.

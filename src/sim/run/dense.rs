@@ -29,15 +29,7 @@ impl Runner<'_> {
         if leg.states.is_empty() {
             return Ok(());
         }
-        let steps = leg.states.len() - usize::from(end.is_some());
-        let mut points: Vec<(f64, StateVector)> = leg
-            .times
-            .iter()
-            .copied()
-            .zip(leg.states.iter().copied())
-            .take(steps)
-            .collect();
-        points.extend(end);
+        let points = super::leg_points(leg, end);
         let phase = &self.sc.phases[k].name;
         for pair in points.windows(2) {
             let ((ta, ya), (tb, yb)) = (pair[0], pair[1]);

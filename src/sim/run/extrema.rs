@@ -80,15 +80,7 @@ impl Runner<'_> {
         if self.extrema.is_empty() || leg.states.is_empty() {
             return Ok(());
         }
-        let steps = leg.states.len() - usize::from(end.is_some());
-        let mut points: Vec<(f64, StateVector)> = leg
-            .times
-            .iter()
-            .copied()
-            .zip(leg.states.iter().copied())
-            .take(steps)
-            .collect();
-        points.extend(end);
+        let points = super::leg_points(leg, end);
         let phase = &self.sc.phases[k].name;
         for &(quantity, direction) in &self.extrema {
             let slope = Slope {
