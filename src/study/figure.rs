@@ -63,7 +63,11 @@ pub fn sweep_chart(study: &Study, csv_file: &Path) -> std::io::Result<Option<Cha
     let mut chart = Chart::new(
         format!("{}-against-{}", slug(&result.label), slug(&last.name)),
         format!("{}: {} against {}", study.name, result.label, last.name),
-        Axis::new(format!("{} ({})", last.name, unit.1)),
+        Axis::new(if unit.1.is_empty() {
+            last.name.clone()
+        } else {
+            format!("{} ({})", last.name, unit.1)
+        }),
         Axis::new(result.label.clone()),
     );
     for (label, points) in lines {
