@@ -200,3 +200,47 @@ pub fn title_page(pages: &mut Pages<'_>, info: &ReportInfo, outcomes: &[Outcome]
     pages.paragraph(&names.join(", "), 10.0);
     pages.new_page();
 }
+
+/// The type size and line pitch of a table, pt.
+#[derive(Debug, Clone, Copy)]
+pub struct TableType {
+    pub size: f32,
+    pub line: f32,
+}
+
+/// One table row at the page's cursor: each cell wrapped to its column's width (less
+/// `pad` pt), the row as tall as its tallest cell, shaded `grey` if given.
+pub fn table_row(
+    pages: &mut Pages<'_>,
+    cells: &[String],
+    widths: &[f32],
+    (kind, pad): (TableType, f32),
+    shade: Option<u8>,
+) {
+    let wrapped: Vec<Vec<String>> = cells
+        .iter()
+        .zip(widths)
+        .map(|(text, w)| pages.fonts.wrap(text, kind.size, w - pad))
+        .collect();
+    let lines = wrapped.iter().map(Vec::len).max().unwrap_or(1) as f32;
+    let height = lines * kind.line + pad / 2.0;
+    pages.ensure(height);
+    let top = pages.y;
+    if let Some(grey) = shade {
+        pages.push(Op::Shade {
+            x: MARGIN,
+            y: top,
+            w: widths.iter().sum(),
+            h: height,
+            grey,
+        });
+    }
+    let mut x = MARGIN + 2.0;
+    for (cell, w) in wrapped.iter().zip(widths) {
+        for (k, line) in cell.iter().enumerate() {
+            pages.text(x, top + kind.line * (k as f32 + 1.0), kind.size, line);
+        }
+        x += w;
+    }
+    pages.y = top + height;
+}

@@ -2,7 +2,7 @@
 //! description, the verdicts of its checks, its tables (a sweep's or an optimisation's rows,
 //! a Monte Carlo's statistics, a sensitivity's ranked elasticities) and its figures.
 
-use super::layout::{MARGIN, Op, PAGE_W, Pages};
+use super::layout::{MARGIN, PAGE_W, Pages, TableType, table_row};
 use crate::report::figures::Chart;
 use crate::validate::CheckResult;
 
@@ -28,31 +28,14 @@ pub struct StudySection {
     pub charts: Vec<Chart>,
 }
 
+const TYPE: TableType = TableType {
+    size: SIZE,
+    line: LINE,
+};
+
 fn row(pages: &mut Pages<'_>, cells: &[String], width: f32, shade: Option<u8>) {
-    let wrapped: Vec<Vec<String>> = cells
-        .iter()
-        .map(|t| pages.fonts.wrap(t, SIZE, width - 4.0))
-        .collect();
-    let lines = wrapped.iter().map(Vec::len).max().unwrap_or(1) as f32;
-    let height = lines * LINE + 2.0;
-    pages.ensure(height);
-    let top = pages.y;
-    if let Some(grey) = shade {
-        pages.push(Op::Shade {
-            x: MARGIN,
-            y: top,
-            w: width * cells.len() as f32,
-            h: height,
-            grey,
-        });
-    }
-    for (k, cell) in wrapped.iter().enumerate() {
-        for (j, line) in cell.iter().enumerate() {
-            let x = MARGIN + 2.0 + width * k as f32;
-            pages.text(x, top + LINE * (j as f32 + 1.0), SIZE, line);
-        }
-    }
-    pages.y = top + height;
+    let widths = vec![width; cells.len()];
+    table_row(pages, cells, &widths, (TYPE, 4.0), shade);
 }
 
 fn table(pages: &mut Pages<'_>, t: &Table) {

@@ -1,6 +1,6 @@
 //! The validation table (failures and errata first) and the errata section.
 
-use super::layout::{MARGIN, Op, PAGE_W, Pages};
+use super::layout::{Pages, TableType, table_row};
 use crate::report::console::check_line;
 use crate::suite::Outcome;
 use crate::units::significant;
@@ -73,33 +73,14 @@ pub fn ordered(outcomes: &[Outcome]) -> Vec<(&str, &CheckResult)> {
     rows
 }
 
+const TYPE: TableType = TableType {
+    size: SIZE,
+    line: LINE,
+};
+
 fn row(pages: &mut Pages<'_>, cells: &[String], shade: Option<u8>) {
-    let wrapped: Vec<Vec<String>> = cells
-        .iter()
-        .zip(COLUMNS)
-        .map(|(text, (_, w))| pages.fonts.wrap(text, SIZE, w - 6.0))
-        .collect();
-    let lines = wrapped.iter().map(Vec::len).max().unwrap_or(1) as f32;
-    let height = lines * LINE + 3.0;
-    pages.ensure(height);
-    let top = pages.y;
-    if let Some(grey) = shade {
-        pages.push(Op::Shade {
-            x: MARGIN,
-            y: top,
-            w: PAGE_W - 2.0 * MARGIN,
-            h: height,
-            grey,
-        });
-    }
-    let mut x = MARGIN + 2.0;
-    for (cell, (_, w)) in wrapped.iter().zip(COLUMNS) {
-        for (k, line) in cell.iter().enumerate() {
-            pages.text(x, top + LINE * (k as f32 + 1.0), SIZE, line);
-        }
-        x += w;
-    }
-    pages.y = top + height;
+    let widths: Vec<f32> = COLUMNS.iter().map(|(_, w)| *w).collect();
+    table_row(pages, cells, &widths, (TYPE, 6.0), shade);
 }
 
 /// The table, then the tally line.
