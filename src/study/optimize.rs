@@ -52,6 +52,7 @@ pub struct Found {
 /// Cost of a point whose member was refused or failed (larger than any range or height).
 const PENALTY: f64 = 1e300;
 
+#[derive(Clone, Copy)]
 struct Problem<'a> {
     file: &'a Path,
     options: &'a LoadOptions,
@@ -226,14 +227,6 @@ pub fn optimize(
                 format!("optimiser error: {e}"),
             ),
         }
-    };
-    let problem = Problem {
-        file,
-        options,
-        fixed,
-        opt,
-        evaluations: &evaluations,
-        failed: &failed,
     };
     let at_optimum = run_member(file, options, &problem.overrides(&x), results, checks);
     let objective = {
