@@ -5,206 +5,12 @@
 use crate::aero::{AeroModel, FlightCondition};
 use crate::atmosphere::AtmosphereModel;
 use crate::geometry::{Geometry, Surface};
-use crate::scenario::Scenario;
-use crate::scenario::raw::AtmosphereChoice;
+use crate::scenario::raw::audit::{AtCenterOfPressure, ModelQuantity, SurfaceName};
+use crate::scenario::{ModelAudit, Scenario};
 use crate::stability;
-use crate::units::{self, Dimension, Kind, STANDARD_GRAVITY};
-use schemars::JsonSchema;
-use serde::Deserialize;
+use crate::units::{self, STANDARD_GRAVITY};
 
 const FT: f64 = units::FT_M;
-
-/// Which surface of the vehicle.
-#[derive(Debug, Clone, Copy, Deserialize, JsonSchema, PartialEq, Eq)]
-#[serde(rename_all = "snake_case")]
-pub enum SurfaceName {
-    Wing,
-    Tail,
-}
-
-/// A Mach number argument.
-#[derive(Debug, Clone, Copy, Deserialize, JsonSchema, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct AtMach {
-    pub mach: f64,
-}
-
-/// A Mach number, and optionally a zero-lift drag coefficient (on d^2) to use instead of the
-/// build-up's.
-#[derive(Debug, Clone, Copy, Deserialize, JsonSchema, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct AtMachWithDrag {
-    pub mach: f64,
-    /// C_D0 on d^2, e.g. Fig. 11's 0.09; absent: the build-up's at this Mach number.
-    pub zero_lift_drag: Option<f64>,
-}
-
-/// The centre of pressure the stability equations aim at (Section III uses 13.4 ft).
-#[derive(Debug, Clone, Deserialize, JsonSchema, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct AtCenterOfPressure {
-    pub center_of_pressure: units::Quantity<units::Length>,
-}
-
-/// A thrust segment argument, by name.
-#[derive(Debug, Clone, Deserialize, JsonSchema, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct OfSegment {
-    pub segment: String,
-}
-
-/// A thrust segment in an atmosphere (the scenario's unless given).
-#[derive(Debug, Clone, Deserialize, JsonSchema, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct SegmentInAtmosphere {
-    pub segment: String,
-    /// Atmosphere to use instead of the scenario's.
-    pub atmosphere: Option<AtmosphereChoice>,
-}
-
-/// An altitude in an atmosphere (the scenario's unless given).
-#[derive(Debug, Clone, Deserialize, JsonSchema, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct AtAltitude {
-    pub altitude: units::Quantity<units::Length>,
-    /// Atmosphere to use instead of the scenario's.
-    pub atmosphere: Option<AtmosphereChoice>,
-}
-
-/// A segment with a specific impulse, for F = Isp x burn rate (Section VI).
-#[derive(Debug, Clone, Deserialize, JsonSchema, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct SegmentIsp {
-    pub segment: String,
-    pub isp: units::Quantity<units::Time>,
-}
-
-/// A segment's nozzle with its expansion ratio and the gas's ratio of specific heats.
-#[derive(Debug, Clone, Deserialize, JsonSchema, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct SegmentNozzle {
-    pub segment: String,
-    pub expansion_ratio: f64,
-    pub gamma: f64,
-}
-
-/// A flight condition argument: altitude and speed.
-#[derive(Debug, Clone, Deserialize, JsonSchema, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct AtFlight {
-    pub altitude: units::Quantity<units::Length>,
-    pub velocity: units::Quantity<units::Velocity>,
-    /// Atmosphere to use instead of the scenario's.
-    pub atmosphere: Option<AtmosphereChoice>,
-}
-
-/// A quantity of the scenario's models, not of a trajectory.
-#[derive(Debug, Clone, Deserialize, JsonSchema, PartialEq)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
-pub enum ModelQuantity {
-    /// Payload + structure + propellant.
-    GrossMass,
-    /// Propellant / gross (nu).
-    PropellantFraction,
-    /// mu = W0 / A: gross weight over body cross-section (Table I), as a pressure.
-    WeightPerArea,
-    /// Body length / diameter.
-    Fineness,
-    /// atan(d / (2 l_n)).
-    NoseHalfAngle,
-    /// Cone plus cylinder wetted area.
-    BodyWettedArea,
-    /// Tip chord of a trapezoidal panel.
-    TipChord(SurfaceName),
-    /// (16/3)(t/c)^2 of the wing, or of the tail on a wingless vehicle (Section IV: 0.0192).
-    WaveDragFactor,
-    /// 4 (pi/180)^2: induced drag per deg^2 (Section IV: 0.00122).
-    InducedDragPerDegreeSquared,
-    /// 4 (pi/180): lift slope per deg (Section V: 0.070).
-    LiftSlopePerDegree,
-    /// l_cp = l_cg - d/2 (Section III: 13.4 ft).
-    RequiredCenterOfPressure,
-    /// Eq. 3's 20.9 = 3 l_cp / sqrt(3.7) and 209 = 3 (l_N - l_cp) d^2 / sqrt(3.7) (ft units).
-    Eq3LinearCoefficient(AtCenterOfPressure),
-    Eq3Constant(AtCenterOfPressure),
-    /// Eq. 4's 25.3 = l_cp / (0.55 sqrt(0.93)) and 63.5 = (l_N - l_cp) d^2 / (4 0.55 sqrt(0.93)).
-    Eq4LinearCoefficient(AtCenterOfPressure),
-    Eq4Constant(AtCenterOfPressure),
-    /// Eq. 8's 2.4 = (l_W - l_cp) / (0.55 sqrt(0.93)).
-    Eq8WingCoefficient(AtCenterOfPressure),
-    /// Eq. 5's 0.66 = K d sqrt(3.7) / d^2 with K = 0.86.
-    Eq5BodyFactor,
-    /// Eq. 6's 317 = Eq. 3's constant / Eq. 5's factor.
-    Eq6Constant(AtCenterOfPressure),
-    /// The per-configuration Eq. 8 coefficients (292 / 42.2 for A ...), from Table I.
-    Eq8MomentCoefficient,
-    Eq8AreaCoefficient,
-    /// Tail lifting area for a 0.5-caliber margin (Eq. 8) with the slender-body nose slope.
-    Eq8TailLiftingArea(AtMach),
-    /// The nose lift slope (per rad, on d^2) that makes Eq. 8 give Table I's tail area.
-    Eq8ImpliedNoseSlope(AtMach),
-    /// Centre of pressure, forward of the base (Eq. 7, slender-body nose).
-    CenterOfPressure(AtMach),
-    /// C_D at zero wing incidence on the vehicle's reference area (d^2 with the build-up).
-    ZeroLiftDrag(AtMach),
-    /// Wing incidence for maximum L/D (held at alpha_max), sea-level Reynolds number.
-    AlphaForMaxLiftToDrag(AtMach),
-    /// Wing incidence of maximum L/D without the alpha_max limit, sqrt(C_D0 / k') with
-    /// C_Di = k' alpha^2 (Section V), from the build-up's C_D0 or a given one: what Table I's
-    /// alpha_max is by assumption 4 (the incidence of maximum L/D at M 8).
-    MaxLiftDragIncidence(AtMachWithDrag),
-    /// Zero-lift drag that Table I's alpha_max implies at M 8: C_Di(alpha_max) on d^2.
-    AlphaMaxImpliedZeroLiftDrag(AtMach),
-    /// C_Di / (sqrt(M^2-1) C_LW^2) by linear theory: 1/4 (Section V prints 0.00305).
-    InducedDragPerLiftSquared,
-    /// Thrust of a segment at sea level (101,325 Pa).
-    SeaLevelThrust(OfSegment),
-    /// Isp x burn rate x g0 (Section VI: F_sea level = I_sp W_p-dot).
-    IspThrust(SegmentIsp),
-    /// Chamber pressure that the nozzle's exit pressure implies: P_c = P_e / (p_e/p_c), with
-    /// p_e/p_c from the isentropic area ratio (Sutton, Rocket Propulsion Elements, Eq. 3-25).
-    ChamberPressureFromExit(SegmentNozzle),
-    /// Burn time of a segment.
-    BurnTime(OfSegment),
-    /// Altitude where the ambient pressure equals the segment's nozzle exit pressure, in the
-    /// scenario's atmosphere (optimum expansion, Section VI).
-    OptimumExpansionAltitude(SegmentInAtmosphere),
-    /// Speed of sound at an altitude.
-    SpeedOfSound(AtAltitude),
-    /// Mach number of a speed at an altitude.
-    Mach(AtFlight),
-}
-
-impl ModelQuantity {
-    /// The dimension of the quantity (what the reference's unit must be).
-    pub fn dimension(&self) -> Dimension {
-        use ModelQuantity::*;
-        match self {
-            GrossMass => units::Mass::DIMENSION,
-            WeightPerArea => units::Pressure::DIMENSION,
-            NoseHalfAngle | AlphaForMaxLiftToDrag(_) | MaxLiftDragIncidence(_) => {
-                units::Angle::DIMENSION
-            }
-            BodyWettedArea => units::Area::DIMENSION,
-            TipChord(_) | RequiredCenterOfPressure | CenterOfPressure(_) => {
-                units::Length::DIMENSION
-            }
-            Eq8TailLiftingArea(_) => units::Area::DIMENSION,
-            SeaLevelThrust(_) | IspThrust(_) => units::Force::DIMENSION,
-            ChamberPressureFromExit(_) => units::Pressure::DIMENSION,
-            BurnTime(_) => units::Time::DIMENSION,
-            OptimumExpansionAltitude(_) => units::Length::DIMENSION,
-            SpeedOfSound(_) => units::Velocity::DIMENSION,
-            _ => units::Ratio::DIMENSION,
-        }
-    }
-
-    /// Short label for reports.
-    pub fn label(&self) -> String {
-        let text = format!("{self:?}");
-        text.split('(').next().unwrap_or("").to_string()
-    }
-}
 
 fn geometry(sc: &Scenario) -> Result<&Geometry, String> {
     sc.vehicle
@@ -220,28 +26,30 @@ fn surface(g: &Geometry, which: SurfaceName) -> Result<&Surface, String> {
     }
 }
 
-/// The nozzle exit pressure P_e of segment `name`, Pa.
-fn exit_pressure(sc: &Scenario, name: &str) -> Result<f64, String> {
-    match segment(sc, name)?.law {
+/// The nozzle exit pressure P_e of the audit's segment, Pa.
+fn exit_pressure(sc: &Scenario, audit: &ModelAudit) -> Result<f64, String> {
+    match segment(sc, audit)?.law {
         crate::propulsion::ThrustLaw::Nozzle {
             exit_pressure_pa, ..
         } => Ok(exit_pressure_pa),
-        _ => Err(format!("segment '{name}' has no nozzle exit pressure")),
+        _ => Err("the segment has no nozzle exit pressure".into()),
     }
 }
 
-fn segment<'a>(sc: &'a Scenario, name: &str) -> Result<&'a crate::propulsion::Segment, String> {
-    sc.program
-        .segments
-        .iter()
-        .find(|s| s.name == name)
-        .ok_or_else(|| format!("no thrust segment is called '{name}'"))
+/// The thrust segment the audit names (resolved to an index when the scenario was built).
+fn segment<'a>(
+    sc: &'a Scenario,
+    audit: &ModelAudit,
+) -> Result<&'a crate::propulsion::Segment, String> {
+    audit
+        .segment
+        .and_then(|k| sc.program.segments.get(k))
+        .ok_or_else(|| "the audit names no thrust segment".to_string())
 }
 
-impl AtCenterOfPressure {
-    fn ft(&self) -> f64 {
-        self.center_of_pressure.si / FT
-    }
+/// l_cp in ft, the unit of the stability equations' printed constants.
+fn ft(at: &AtCenterOfPressure) -> f64 {
+    at.center_of_pressure.si / FT
 }
 
 /// Lengths and areas in the thesis's ft units for the stability equations' constants.
@@ -281,9 +89,10 @@ const TRAPEZOID_CHORD_SQUARED_PER_AREA: f64 = 0.93;
 /// Spreiter's body effectiveness factor for the delta fins (Section III).
 const SPREITER_K: f64 = 0.86;
 
-/// Evaluate `q` for scenario `sc`, SI (ratios plain).
-pub fn evaluate(q: &ModelQuantity, sc: &Scenario) -> Result<f64, String> {
+/// Evaluate `audit` for scenario `sc`, SI (ratios plain).
+pub fn evaluate(audit: &ModelAudit, sc: &Scenario) -> Result<f64, String> {
     use ModelQuantity::*;
+    let q = &audit.quantity;
     let v = &sc.vehicle;
     let lcp = |s: &StabilityFt| s.l_cg - 0.5 * s.d;
     let trapezoid_arm =
@@ -310,21 +119,21 @@ pub fn evaluate(q: &ModelQuantity, sc: &Scenario) -> Result<f64, String> {
         InducedDragPerDegreeSquared => 4.0 * (std::f64::consts::PI / 180.0).powi(2),
         LiftSlopePerDegree => 4.0 * std::f64::consts::PI / 180.0,
         RequiredCenterOfPressure => lcp(&stability_ft(geometry(sc)?)?) * FT,
-        Eq3LinearCoefficient(at) => 3.0 * at.ft() / DELTA_CHORD_SQUARED_PER_AREA.sqrt(),
-        Eq3Constant(at) => stability_ft(geometry(sc)?)?.eq3_constant(at.ft()),
-        Eq4LinearCoefficient(at) => at.ft() / trapezoid_arm,
+        Eq3LinearCoefficient(at) => 3.0 * ft(at) / DELTA_CHORD_SQUARED_PER_AREA.sqrt(),
+        Eq3Constant(at) => stability_ft(geometry(sc)?)?.eq3_constant(ft(at)),
+        Eq4LinearCoefficient(at) => ft(at) / trapezoid_arm,
         Eq4Constant(at) => {
             let s = stability_ft(geometry(sc)?)?;
-            (s.l_nose - at.ft()) * s.d * s.d / (4.0 * trapezoid_arm)
+            (s.l_nose - ft(at)) * s.d * s.d / (4.0 * trapezoid_arm)
         }
         Eq8WingCoefficient(at) => {
             let s = stability_ft(geometry(sc)?)?;
-            (s.l_cg - at.ft()) / trapezoid_arm
+            (s.l_cg - ft(at)) / trapezoid_arm
         }
         Eq5BodyFactor => stability_ft(geometry(sc)?)?.eq5_body_factor(),
         Eq6Constant(at) => {
             let s = stability_ft(geometry(sc)?)?;
-            s.eq3_constant(at.ft()) / s.eq5_body_factor()
+            s.eq3_constant(ft(at)) / s.eq5_body_factor()
         }
         Eq8MomentCoefficient => stability::eq8_coefficients_imperial(geometry(sc)?).0,
         Eq8AreaCoefficient => stability::eq8_coefficients_imperial(geometry(sc)?).1,
@@ -380,24 +189,23 @@ pub fn evaluate(q: &ModelQuantity, sc: &Scenario) -> Result<f64, String> {
             4.0 * alpha * alpha / beta * w.area_m2 / g.body.diameter_m.powi(2)
         }
         InducedDragPerLiftSquared => 0.25,
-        IspThrust(s) => segment(sc, &s.segment)?.burn_rate_kg_s * STANDARD_GRAVITY * s.isp.si,
+        IspThrust(s) => segment(sc, audit)?.burn_rate_kg_s * STANDARD_GRAVITY * s.isp.si,
         ChamberPressureFromExit(n) => {
-            exit_pressure(sc, &n.segment)? / exit_to_chamber_pressure(n.expansion_ratio, n.gamma)?
+            exit_pressure(sc, audit)? / exit_to_chamber_pressure(n.expansion_ratio, n.gamma)?
         }
-        SeaLevelThrust(s) => {
-            let seg = segment(sc, &s.segment)?;
+        SeaLevelThrust(_) => {
+            let seg = segment(sc, audit)?;
             seg.law.thrust(seg.burn_rate_kg_s, SEA_LEVEL_PRESSURE_PA)
         }
-        BurnTime(s) => {
-            let seg = segment(sc, &s.segment)?;
+        BurnTime(_) => {
+            let seg = segment(sc, audit)?;
             seg.end_s - seg.start_s
         }
-        OptimumExpansionAltitude(s) => altitude_of_pressure(
-            s.atmosphere.map_or(sc.atmosphere, AtmosphereChoice::model),
-            exit_pressure(sc, &s.segment)?,
-        )?,
-        SpeedOfSound(f) => speed_of_sound(sc, f.atmosphere, f.altitude.si),
-        Mach(f) => f.velocity.si / speed_of_sound(sc, f.atmosphere, f.altitude.si),
+        OptimumExpansionAltitude(_) => {
+            altitude_of_pressure(audit.atmosphere, exit_pressure(sc, audit)?)?
+        }
+        SpeedOfSound(f) => audit.atmosphere.ambient(f.altitude.si).speed_of_sound_m_s,
+        Mach(f) => f.velocity.si / audit.atmosphere.ambient(f.altitude.si).speed_of_sound_m_s,
     })
 }
 
@@ -411,13 +219,6 @@ pub fn zero_lift_drag(sc: &Scenario, mach: f64) -> Result<f64, String> {
         .aerodynamics
         .coefficients(&FlightCondition::sea_level(mach, 0.0))
         .0)
-}
-
-fn speed_of_sound(sc: &Scenario, atmosphere: Option<AtmosphereChoice>, altitude_m: f64) -> f64 {
-    atmosphere
-        .map_or(sc.atmosphere, AtmosphereChoice::model)
-        .ambient(altitude_m)
-        .speed_of_sound_m_s
 }
 
 /// The altitude where `model` has pressure `p`, m (bisection, 0-100 km).

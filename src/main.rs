@@ -7,7 +7,7 @@ use wingrange::report::{
     self,
     console::{Printer, Tally},
 };
-use wingrange::study::paths::{Override, load_with_overrides};
+use wingrange::scenario::overrides::{Override, load_with_overrides};
 use wingrange::validate;
 use wingrange::{files, scenario, study, suite, text};
 

@@ -195,7 +195,7 @@ pub fn load_all(
 pub fn load_all_with(
     files: &[PathBuf],
     options: &scenario::LoadOptions,
-    overrides: &[crate::study::paths::Override],
+    overrides: &[crate::scenario::overrides::Override],
 ) -> Result<Vec<Scenario>, Vec<InputError>> {
     let mut loaded: BTreeMap<PathBuf, usize> = BTreeMap::new();
     let mut scenarios = Vec::new();
@@ -209,7 +209,7 @@ pub fn load_all_with(
             continue;
         }
         let loaded_file = if k <= files.len() && !overrides.is_empty() {
-            crate::study::paths::load_with_overrides(&file, options, overrides)
+            crate::scenario::overrides::load_with_overrides(&file, options, overrides)
         } else {
             scenario::load_with(&file, options)
         };

@@ -3,8 +3,8 @@
 //! - The modules form layers; a module uses only modules of its own layer or of the layers
 //!   before it, and nothing is a cycle. The back edges that remain are listed, each with why,
 //!   and the list can only shrink: an entry that no longer occurs fails the test.
-//! - Only the scenario's raw layer (`src/scenario/raw.rs`) derives `Deserialize`; the other
-//!   places that still do are listed the same way.
+//! - Only the scenario's raw layer (`src/scenario/raw/`) derives `Deserialize`; any other
+//!   place that still does is listed the same way.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -31,33 +31,10 @@ const LAYERS: &[&[&str]] = &[
 ];
 
 /// Back edges still present: (from, to, why).
-const KNOWN_BACK_EDGES: &[(&str, &str, &str)] = &[
-    (
-        "scenario",
-        "audit",
-        "audit arguments (ModelQuantity) are still the raw serde types of audit.rs, and the \
-         loader runs audit::evaluate to validate them instead of resolving them at build time",
-    ),
-    (
-        "scenario",
-        "study",
-        "the `study:` block's raw serde types are in study/file.rs, not in the scenario's raw \
-         layer",
-    ),
-    (
-        "suite",
-        "study",
-        "suite loads scenarios through study::paths (--set overrides), a text edit before \
-         loading that belongs in the scenario layer",
-    ),
-];
+const KNOWN_BACK_EDGES: &[(&str, &str, &str)] = &[];
 
 /// Files outside `scenario/raw.rs` that still derive `Deserialize`.
-const KNOWN_DESERIALIZE: &[&str] = &[
-    "src/audit.rs",
-    "src/scenario/checks.rs",
-    "src/study/file.rs",
-];
+const KNOWN_DESERIALIZE: &[&str] = &[];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     let entries = std::fs::read_dir(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
@@ -210,14 +187,17 @@ fn only_the_raw_layer_derives_deserialize() {
         let derives = code
             .lines()
             .any(|l| l.contains("#[derive(") && l.contains("Deserialize"));
-        if name != "src/scenario/raw.rs" && derives {
+        if !name.starts_with("src/scenario/raw/") && derives {
             found.insert(name);
         }
     }
     let known: BTreeSet<String> = KNOWN_DESERIALIZE.iter().map(|s| s.to_string()).collect();
     let new: Vec<&String> = found.difference(&known).collect();
     let gone: Vec<&String> = known.difference(&found).collect();
-    assert!(new.is_empty(), "derive Deserialize outside raw.rs: {new:?}");
+    assert!(
+        new.is_empty(),
+        "derive Deserialize outside scenario/raw/: {new:?}"
+    );
     assert!(
         gone.is_empty(),
         "no longer derive Deserialize (remove from the list): {gone:?}"

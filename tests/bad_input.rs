@@ -37,7 +37,10 @@ const KNOWN_ACCEPTED: &[&str] = &[];
 
 /// Files with several independent problems, and how many diagnostics each must report (the
 /// loader collects every semantic problem instead of stopping at the first).
-const DIAGNOSTIC_COUNTS: &[(&str, usize)] = &[("several-semantic-problems", 5)];
+const DIAGNOSTIC_COUNTS: &[(&str, usize)] = &[
+    ("audit-needs-what-the-vehicle-lacks", 4),
+    ("several-semantic-problems", 5),
+];
 
 /// The corpus files, sorted, outside `includes/`.
 fn corpus() -> Vec<PathBuf> {

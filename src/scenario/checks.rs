@@ -2,66 +2,10 @@
 //! point of it, or a model quantity), its reference value, tolerance and source. Judging
 //! them against a run is [`crate::validate`]'s work.
 
-use crate::audit::ModelQuantity;
-use crate::units::{self, Dimension, Kind};
-use schemars::JsonSchema;
-use serde::Deserialize;
+pub use super::raw::QuantityName;
+use super::raw::audit::ModelQuantity;
+use crate::atmosphere::AtmosphereModel;
 use std::path::PathBuf;
-
-/// Quantities a check can read off a run.
-#[derive(Debug, Clone, Copy, Deserialize, JsonSchema, PartialEq, Eq)]
-#[serde(rename_all = "snake_case")]
-pub enum QuantityName {
-    Time,
-    Altitude,
-    Range,
-    Velocity,
-    VerticalVelocity,
-    FlightPathAngle,
-    Mass,
-    Mach,
-    DynamicPressure,
-    Thrust,
-    Drag,
-    Lift,
-    TotalImpulse,
-}
-
-impl QuantityName {
-    pub fn dimension(self) -> Dimension {
-        use QuantityName::*;
-        match self {
-            Time => units::Time::DIMENSION,
-            Altitude | Range => units::Length::DIMENSION,
-            Velocity | VerticalVelocity => units::Velocity::DIMENSION,
-            FlightPathAngle => units::Angle::DIMENSION,
-            Mass => units::Mass::DIMENSION,
-            Mach => units::Ratio::DIMENSION,
-            DynamicPressure => units::Pressure::DIMENSION,
-            Thrust | Drag | Lift => units::Force::DIMENSION,
-            TotalImpulse => units::Impulse::DIMENSION,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        use QuantityName::*;
-        match self {
-            Time => "time",
-            Altitude => "altitude",
-            Range => "range",
-            Velocity => "velocity",
-            VerticalVelocity => "vertical_velocity",
-            FlightPathAngle => "flight_path_angle",
-            Mass => "mass",
-            Mach => "mach",
-            DynamicPressure => "dynamic_pressure",
-            Thrust => "thrust",
-            Drag => "drag",
-            Lift => "lift",
-            TotalImpulse => "total_impulse",
-        }
-    }
-}
 
 /// Where in the run a check reads its quantity.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -136,7 +80,7 @@ pub enum Measure {
         at: CheckPoint,
     },
     /// A quantity of the scenario's models (an audit of the thesis's arithmetic).
-    Model(ModelQuantity),
+    Model(ModelAudit),
     /// A result of a study (`optimum:theta`, a result over members, an elasticity), as the
     /// study describes it; the study reads it from its outputs and judges it.
     Study(String),
@@ -146,7 +90,7 @@ impl Measure {
     pub fn quantity_label(&self) -> String {
         match self {
             Measure::Run { quantity, .. } => quantity.name().to_string(),
-            Measure::Model(q) => q.label(),
+            Measure::Model(a) => a.quantity.label(),
             Measure::Study(what) => what.clone(),
         }
     }
@@ -157,6 +101,19 @@ impl Measure {
             Measure::Study(_) => "study",
         }
     }
+}
+
+/// A model quantity to audit, its arguments resolved when the scenario was built: the
+/// vehicle has every part the quantity needs ([`ModelQuantity::needs`]), the thrust segment it
+/// names exists (held by its index), and its atmosphere is chosen.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelAudit {
+    /// The quantity as written; its numeric arguments are used as given.
+    pub quantity: ModelQuantity,
+    /// Index in the thrust program of the segment the quantity names, if it names one.
+    pub segment: Option<usize>,
+    /// The atmosphere it is computed in: its own, else the scenario's.
+    pub atmosphere: AtmosphereModel,
 }
 
 /// A checked expectation.

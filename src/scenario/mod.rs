@@ -10,13 +10,14 @@ mod end_condition;
 pub mod event_names;
 mod guard;
 mod model;
+pub mod overrides;
 pub mod raw;
 mod yaml;
 
 pub use build::{
     DEFAULT_TIME_LIMIT_S, Edit, LoadOptions, load_program, load_vehicle, parse_reference,
 };
-pub use checks::{Check, CheckPoint, Measure, Plot, QuantityName, Record, Tolerance};
+pub use checks::{Check, CheckPoint, Measure, ModelAudit, Plot, QuantityName, Record, Tolerance};
 pub use diagnostic::{Diagnostic, InputError};
 pub use end_condition::{Direction, EndCondition, Watched};
 pub use guard::{MAX_STEPS_LIMIT, MAX_STORED_STEPS};

@@ -5,8 +5,8 @@
 //! a single run. The verdicts are those of a scenario's checks ([`crate::validate::verdict`]).
 
 use super::Study;
-use super::file::{Best, ExpectFile, Statistic};
-use super::paths::closest;
+use crate::scenario::overrides::closest;
+use crate::scenario::raw::study::{Best, ExpectFile, Statistic};
 use crate::scenario::{Check, Diagnostic, Measure};
 use crate::units::Dimension;
 use crate::validate::{self, CheckResult};

@@ -1,7 +1,7 @@
 //! One member of a study: the scenario loaded with the member's overrides, flown, and its
 //! results read. A member that cannot be loaded or flown is a result too, with its reason.
 
-use super::paths::{Override, load_with_overrides};
+use crate::scenario::overrides::{Override, load_with_overrides};
 use crate::scenario::{LoadOptions, Scenario};
 use crate::sim;
 use crate::units;
@@ -84,7 +84,7 @@ impl ResultSpec {
             .iter()
             .find(|x| x.name() == q.trim())
             .ok_or_else(|| {
-                let hint = super::paths::closest(q.trim(), &names)
+                let hint = crate::scenario::overrides::closest(q.trim(), &names)
                     .map(|c| format!("; did you mean `{c}`?"))
                     .unwrap_or_default();
                 format!(

@@ -2,8 +2,8 @@
 //! files it includes) by path, over a sweep (the cartesian product of its axes) and, if
 //! asked, optimises one result for each sweep member.
 //!
-//! One file per concept: `paths` (field paths and overrides, shared with `--set`), `file`
-//! (the block as written), `sweep` (values, ranges with units, the product), `member`
+//! The block as written is the scenario's raw layer (`scenario::raw::study`); field paths and
+//! overrides, shared with `--set`, are `scenario::overrides`. One file per concept: `sweep` (values, ranges with units, the product), `member`
 //! (one member loaded, flown and read), `optimize` (argmin: Brent, Nelder-Mead), `output`
 //! (`study.csv`, the summary). Members are independent runs: they are computed in parallel
 //! (rayon) in chunks and written in member order, so the outputs do not depend on the
@@ -12,23 +12,21 @@
 pub mod charts;
 pub mod expect;
 pub mod figure;
-pub mod file;
 pub mod in_report;
 pub mod member;
 pub mod monte_carlo;
 pub mod optimize;
 pub mod output;
-pub mod paths;
 pub mod progress;
 pub mod sensitivity;
 pub mod shard;
 pub mod sweep;
 
+use crate::scenario::overrides::{self as paths, FieldPath, Override};
 use crate::scenario::{self, Diagnostic, InputError, LoadOptions, raw};
 use member::{CheckColumn, DEFAULT_RESULTS, Outcome, ResultSpec, run_member};
 use optimize::{Bound, Found, Optimize};
 use output::Counts;
-use paths::{FieldPath, Override};
 use rayon::prelude::*;
 use serde_saphyr::Spanned;
 use std::collections::BTreeSet;
@@ -94,7 +92,7 @@ fn diag(
 /// The paths of `set`, checked.
 fn parse_paths(
     file: &Path,
-    set: &Spanned<file::OneOrMany>,
+    set: &Spanned<raw::study::OneOrMany>,
     at: &str,
     errors: &mut Vec<Diagnostic>,
 ) -> Vec<FieldPath> {
@@ -180,8 +178,8 @@ pub fn load(file: &Path, options: &LoadOptions) -> Result<Option<Study>, InputEr
             }
         }
         let values = match &a.values.value {
-            file::Values::List(v) => v.clone(),
-            file::Values::Range(r) => sweep::range_values(r).unwrap_or_else(|e| {
+            raw::study::Values::List(v) => v.clone(),
+            raw::study::Values::Range(r) => sweep::range_values(r).unwrap_or_else(|e| {
                 errors.push(diag(
                     file,
                     Some(a.values.referenced),
@@ -191,7 +189,7 @@ pub fn load(file: &Path, options: &LoadOptions) -> Result<Option<Study>, InputEr
                 Vec::new()
             }),
         };
-        if values.is_empty() && matches!(a.values.value, file::Values::List(_)) {
+        if values.is_empty() && matches!(a.values.value, raw::study::Values::List(_)) {
             errors.push(diag(
                 file,
                 Some(a.values.referenced),
@@ -296,7 +294,7 @@ pub fn load(file: &Path, options: &LoadOptions) -> Result<Option<Study>, InputEr
 
 /// A width of a dispersion: `1 %` of the base value, or a quantity in the base's dimension;
 /// in the base's unit.
-fn width(base: f64, unit: &str, text: &file::Scalar) -> Result<f64, String> {
+fn width(base: f64, unit: &str, text: &raw::study::Scalar) -> Result<f64, String> {
     let w = sweep::written(&text.shown)?;
     let value = if w.unit == "%" {
         base.abs() * w.number / 100.0
@@ -318,7 +316,7 @@ fn width(base: f64, unit: &str, text: &file::Scalar) -> Result<f64, String> {
 
 fn build_monte_carlo(
     file: &Path,
-    m: &file::MonteCarloFile,
+    m: &raw::study::MonteCarloFile,
     with_sweep: bool,
     errors: &mut Vec<Diagnostic>,
 ) -> Option<monte_carlo::MonteCarlo> {
@@ -402,7 +400,7 @@ fn build_monte_carlo(
 
 fn build_sensitivity(
     file: &Path,
-    s: &file::SensitivityFile,
+    s: &raw::study::SensitivityFile,
     study_results: &[ResultSpec],
     errors: &mut Vec<Diagnostic>,
 ) -> Option<sensitivity::Sensitivity> {
@@ -446,7 +444,7 @@ fn build_sensitivity(
 
 fn build_optimize(
     file: &Path,
-    o: &file::OptimizeFile,
+    o: &raw::study::OptimizeFile,
     seen: &mut BTreeSet<String>,
     errors: &mut Vec<Diagnostic>,
 ) -> Option<Optimize> {

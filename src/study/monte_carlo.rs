@@ -4,9 +4,9 @@
 //! and in any order of computation. Statistics: mean, standard deviation, the 5/50/95
 //! percentiles, and the mean after N/8, N/4, N/2 and N samples (its convergence).
 
-use super::file::Scalar;
-use super::paths::{FieldPath, Override};
 use super::sweep::with_unit;
+use crate::scenario::overrides::{FieldPath, Override};
+use crate::scenario::raw::study::Scalar;
 
 /// How a field is dispersed about its value in the file (all in the field's unit).
 #[derive(Debug, Clone, Copy, PartialEq)]

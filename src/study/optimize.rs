@@ -1,11 +1,11 @@
 //! Optimisation of one result over fields within bounds, with argmin: Brent's method for one
 //! field, Nelder-Mead (bounded by clamping, with a penalty outside) for several.
 
-use super::file::Scalar;
 use super::member::{CheckColumn, Outcome, ResultSpec, run_member};
-use super::paths::{FieldPath, Override};
 use super::sweep::with_unit;
 use crate::scenario::LoadOptions;
+use crate::scenario::overrides::{FieldPath, Override};
+use crate::scenario::raw::study::Scalar;
 use argmin::core::{CostFunction, Executor, State, TerminationStatus};
 use argmin::solver::brent::BrentOpt;
 use argmin::solver::neldermead::NelderMead;

@@ -4,9 +4,9 @@
 //! step. A ranked table per result.
 
 use super::member::{ResultSpec, run_member};
-use super::paths::{FieldPath, Override, current_value};
 use super::sweep::{with_unit, written};
 use crate::scenario::LoadOptions;
+use crate::scenario::overrides::{FieldPath, Override, current_value};
 use rayon::prelude::*;
 use std::path::Path;
 

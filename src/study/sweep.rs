@@ -1,8 +1,8 @@
 //! Sweeps: the values of an axis (a list, or a range with units) and the cartesian product
 //! of the axes, member by member.
 
-use super::file::Scalar;
-use super::paths::{FieldPath, Override};
+use crate::scenario::overrides::{FieldPath, Override};
+use crate::scenario::raw::study::Scalar;
 use crate::units::{self, significant};
 
 /// Most values one range may give.

@@ -1,5 +1,6 @@
 //! Expectations of a run and audits of model quantities, with their references.
 
+use super::audits::{AuditScope, resolve_audit};
 use super::{Collector, resolve};
 use crate::scenario::event_names::{self, EventNames};
 use crate::scenario::raw;
@@ -187,6 +188,7 @@ pub(super) fn build_checks(
     checks: Vec<raw::CheckFile>,
     audits: Vec<raw::AuditFile>,
     events: &EventNames,
+    scope: &AuditScope,
 ) -> Vec<Check> {
     let mut ids = BTreeSet::new();
     let mut out = Vec::new();
@@ -240,10 +242,12 @@ pub(super) fn build_checks(
         unique(c, &a.id.value, a.id.referenced, &path);
         let dimension = a.model.value.dimension();
         let r = build_reference(c, &path, &a.reference, &a.tolerance, dimension);
+        let model_path = format!("{path}.model");
+        let audit = resolve_audit(c, a.model.value, a.model.referenced, &model_path, scope);
         out.push(Check {
             id: a.id.value,
             source: a.source,
-            measure: Measure::Model(a.model.value),
+            measure: Measure::Model(audit),
             reference_si: r.si,
             unit: r.unit,
             unit_factor: r.unit_factor,

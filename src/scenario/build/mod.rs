@@ -2,6 +2,7 @@
 //! One file per section of the scenario: `vehicle`, `propulsion`, `environment`, `phases`,
 //! `checks`.
 
+mod audits;
 mod checks;
 pub use checks::parse_reference;
 mod environment;
@@ -18,8 +19,8 @@ use super::model::{Scenario, Vehicle};
 use super::raw::{self, IncludeOr};
 use super::yaml;
 use crate::propulsion::ThrustProgram;
-use crate::scenario::Measure;
 use crate::units::{self};
+use audits::AuditScope;
 use checks::{build_checks, build_records};
 use environment::{build_earth, build_initial, build_solver};
 use phases::{PhaseContext, build_phases};
@@ -307,8 +308,12 @@ fn build(
         event_names.known.insert(LIFTOFF.to_string());
         event_names.known.insert(in_phase(&first.name, LIFTOFF));
     }
-    let audit_places: Vec<Location> = raw.audit.iter().map(|a| a.model.referenced).collect();
-    let checks = build_checks(&mut c, raw.expect, raw.audit, &event_names);
+    let scope = AuditScope {
+        vehicle: vehicle.as_ref(),
+        program: program.as_ref(),
+        atmosphere,
+    };
+    let checks = build_checks(&mut c, raw.expect, raw.audit, &event_names, &scope);
     let records = build_records(&mut c, raw.record, &event_names);
     let plots = build_plots(&mut c, raw.plots);
     let output_interval_s = raw.output.as_ref().map(|o| {
@@ -344,18 +349,6 @@ fn build(
             });
         }
     };
-    // Every model quantity an audit names must exist for this scenario (a segment, a wing,
-    // the geometry): found now, not when the audit runs.
-    let mut c = Collector::new(file);
-    let models = scenario.checks.iter().filter_map(|ch| match &ch.measure {
-        Measure::Model(q) => Some(q),
-        Measure::Run { .. } | Measure::Study(_) => None,
-    });
-    for (k, (q, at)) in models.zip(audit_places).enumerate() {
-        if let Err(e) = crate::audit::evaluate(q, &scenario) {
-            c.error(Some(at), &format!("audit[{k}].model"), e);
-        }
-    }
     c.finish(scenario)
 }
 

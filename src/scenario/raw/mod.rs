@@ -3,14 +3,16 @@
 //! Nothing here is checked beyond types and units; `super::build` turns these into the
 //! checked model. Every struct denies unknown fields, so a misspelt key is an error.
 
-use super::QuantityName;
+pub mod audit;
+pub mod study;
+
 use crate::atmosphere::AtmosphereModel;
-use crate::audit::ModelQuantity;
 use crate::earth::{EarthShape, GravityModel};
 use crate::units::{
-    Acceleration, Angle, AngularRate, Area, Force, GravitationalParameter, Length, Mass,
-    MassFlowRate, Pressure, Quantity, Time, Velocity,
+    self, Acceleration, Angle, AngularRate, Area, Dimension, Force, GravitationalParameter, Kind,
+    Length, Mass, MassFlowRate, Pressure, Quantity, Time, Velocity,
 };
+use audit::ModelQuantity;
 use schemars::JsonSchema;
 use serde::Deserialize;
 use serde::de::{self, Deserializer, MapAccess, Visitor};
@@ -65,7 +67,7 @@ pub struct ScenarioFile {
     pub plots: Vec<PlotFile>,
     /// Runs of this scenario with fields varied by path (`wingrange run` runs the study;
     /// the scenario as written is its base). See `crate::study`.
-    pub study: Option<crate::study::file::StudyFile>,
+    pub study: Option<study::StudyFile>,
     /// What `trajectory.csv` holds; default one row per accepted step and per event.
     #[schemars(with = "Option<OutputFile>")]
     pub output: Option<Spanned<OutputFile>>,
@@ -743,6 +745,61 @@ impl GravityChoice {
         match self {
             GravityChoice::Constant => GravityModel::Constant,
             GravityChoice::InverseSquare => GravityModel::InverseSquare,
+        }
+    }
+}
+
+/// Quantities a check can read off a run.
+#[derive(Debug, Clone, Copy, Deserialize, JsonSchema, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum QuantityName {
+    Time,
+    Altitude,
+    Range,
+    Velocity,
+    VerticalVelocity,
+    FlightPathAngle,
+    Mass,
+    Mach,
+    DynamicPressure,
+    Thrust,
+    Drag,
+    Lift,
+    TotalImpulse,
+}
+
+impl QuantityName {
+    pub fn dimension(self) -> Dimension {
+        use QuantityName::*;
+        match self {
+            Time => units::Time::DIMENSION,
+            Altitude | Range => units::Length::DIMENSION,
+            Velocity | VerticalVelocity => units::Velocity::DIMENSION,
+            FlightPathAngle => units::Angle::DIMENSION,
+            Mass => units::Mass::DIMENSION,
+            Mach => units::Ratio::DIMENSION,
+            DynamicPressure => units::Pressure::DIMENSION,
+            Thrust | Drag | Lift => units::Force::DIMENSION,
+            TotalImpulse => units::Impulse::DIMENSION,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        use QuantityName::*;
+        match self {
+            Time => "time",
+            Altitude => "altitude",
+            Range => "range",
+            Velocity => "velocity",
+            VerticalVelocity => "vertical_velocity",
+            FlightPathAngle => "flight_path_angle",
+            Mass => "mass",
+            Mach => "mach",
+            DynamicPressure => "dynamic_pressure",
+            Thrust => "thrust",
+            Drag => "drag",
+            Lift => "lift",
+            TotalImpulse => "total_impulse",
         }
     }
 }
