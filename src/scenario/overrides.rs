@@ -329,30 +329,7 @@ fn walk<'t>(root: &'t Node, path: &FieldPath, include_keys: bool) -> Walk<'t> {
             (Node::Map { entries, .. }, Step::Key(key)) => {
                 match entries.iter().find(|(name, _, _)| name == key) {
                     Some((_, _, value)) => here = value,
-                    None => {
-                        if path.steps[k + 1..]
-                            .iter()
-                            .any(|s| matches!(s, Step::Index(_)))
-                        {
-                            let known: Vec<&str> =
-                                entries.iter().map(|(n, _, _)| n.as_str()).collect();
-                            let hint = closest(key, &known)
-                                .map(|c| format!("; did you mean `{c}`?"))
-                                .unwrap_or_default();
-                            return Walk::Refused {
-                                at: here.start(),
-                                message: format!(
-                                    "`{}` is not in the file, so no list entry of it can be \
-                                     set{hint}",
-                                    FieldPath::shown(&path.steps[..=k])
-                                ),
-                            };
-                        }
-                        return Walk::Missing {
-                            map: here,
-                            missing: path.steps[k..].to_vec(),
-                        };
-                    }
+                    None => return missing_key(here, entries, key, path, k),
                 }
             }
             (Node::Seq { items, .. }, Step::Index(i)) => match items.get(*i) {
@@ -378,23 +355,7 @@ fn walk<'t>(root: &'t Node, path: &FieldPath, include_keys: bool) -> Walk<'t> {
                     },
                 };
             }
-            (node, Step::Key(key)) => {
-                let what = match node {
-                    Node::Scalar { value, .. } => format!(
-                        "{} (`{}`)",
-                        node.kind(),
-                        crate::text::bounded(&crate::text::escape_controls(value), 60)
-                    ),
-                    _ => node.kind().to_string(),
-                };
-                return Walk::Refused {
-                    at: node.start(),
-                    message: format!(
-                        "`{so_far}` is {what}, not a map: it has no field `{key}`; set \
-                         `{so_far}` itself"
-                    ),
-                };
-            }
+            (node, Step::Key(key)) => return not_a_map(node, &so_far, key),
             (node, Step::Index(i)) => {
                 return Walk::Refused {
                     at: node.start(),
@@ -404,6 +365,55 @@ fn walk<'t>(root: &'t Node, path: &FieldPath, include_keys: bool) -> Walk<'t> {
         }
     }
     Walk::Found(here)
+}
+
+/// The walk when mapping `map` (the node at `path.steps[..k]`) lacks `key`, `path.steps[k]`:
+/// the field can be inserted, unless the path goes on into a list entry of it.
+fn missing_key<'t>(
+    map: &'t Node,
+    entries: &[(String, usize, Node)],
+    key: &str,
+    path: &FieldPath,
+    k: usize,
+) -> Walk<'t> {
+    if path.steps[k + 1..]
+        .iter()
+        .any(|s| matches!(s, Step::Index(_)))
+    {
+        let known: Vec<&str> = entries.iter().map(|(n, _, _)| n.as_str()).collect();
+        let hint = closest(key, &known)
+            .map(|c| format!("; did you mean `{c}`?"))
+            .unwrap_or_default();
+        return Walk::Refused {
+            at: map.start(),
+            message: format!(
+                "`{}` is not in the file, so no list entry of it can be set{hint}",
+                FieldPath::shown(&path.steps[..=k])
+            ),
+        };
+    }
+    Walk::Missing {
+        map,
+        missing: path.steps[k..].to_vec(),
+    }
+}
+
+/// The refusal of field `key` under `so_far`, a node that is not a mapping.
+fn not_a_map<'t>(node: &Node, so_far: &str, key: &str) -> Walk<'t> {
+    let what = match node {
+        Node::Scalar { value, .. } => format!(
+            "{} (`{}`)",
+            node.kind(),
+            crate::text::bounded(&crate::text::escape_controls(value), 60)
+        ),
+        _ => node.kind().to_string(),
+    };
+    Walk::Refused {
+        at: node.start(),
+        message: format!(
+            "`{so_far}` is {what}, not a map: it has no field `{key}`; set `{so_far}` itself"
+        ),
+    }
 }
 
 /// The candidate closest to `given` by edit distance, if close enough to be a misspelling.

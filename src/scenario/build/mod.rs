@@ -13,9 +13,10 @@ mod propulsion;
 mod staging;
 mod vehicle;
 
-use super::diagnostic::{Collector, InputError};
+use super::diagnostic::{Collector, Diagnostic, InputError};
+use super::event_names::EventNames;
 use super::event_names::possible_event_names;
-use super::model::{Scenario, Vehicle};
+use super::model::{InitialState, Phase, Scenario, Vehicle};
 use super::raw::{self, IncludeOr};
 use super::yaml;
 use crate::propulsion::ThrustProgram;
@@ -216,6 +217,101 @@ fn include<T: serde::de::DeserializeOwned>(
     }
 }
 
+/// The built part of an included file, or `None` with its diagnostics moved to `errors`.
+fn kept<T>(built: Result<Option<T>, InputError>, errors: &mut Vec<Diagnostic>) -> Option<T> {
+    built.unwrap_or_else(|e| {
+        errors.extend(e.diagnostics);
+        None
+    })
+}
+
+/// The scenario's vehicle, inline or from the file it names.
+fn included_vehicle(
+    c: &mut Collector,
+    file: &Path,
+    field: Spanned<IncludeOr<raw::VehicleFile>>,
+    edit: Edit<'_>,
+    errors: &mut Vec<Diagnostic>,
+) -> Option<Vehicle> {
+    let built = include(c, file, field, "vehicle", edit).and_then(|found| {
+        found
+            .map(|(v, vfile)| build_vehicle(&vfile, prefix_for(file, &vfile, "vehicle"), v))
+            .transpose()
+    });
+    kept(built, errors)
+}
+
+/// The scenario's thrust program, inline or from the file it names; no `propulsion:` is a
+/// program without segments. `propellant_kg` is the vehicle's, when it was built.
+fn included_program(
+    c: &mut Collector,
+    file: &Path,
+    field: Option<Spanned<IncludeOr<raw::PropulsionFile>>>,
+    propellant_kg: Option<f64>,
+    edit: Edit<'_>,
+    errors: &mut Vec<Diagnostic>,
+) -> Option<ThrustProgram> {
+    let Some(field) = field else {
+        return Some(ThrustProgram {
+            name: "no engine".into(),
+            segments: vec![],
+        });
+    };
+    let built = include(c, file, field, "propulsion", edit).and_then(|found| {
+        found
+            .map(|(p, pfile)| {
+                let prefix = prefix_for(file, &pfile, "propulsion");
+                build_program(&pfile, prefix, p, propellant_kg)
+            })
+            .transpose()
+    });
+    kept(built, errors)
+}
+
+/// The scenario's name (its report folder's): as written, else the file's stem; refused
+/// unless it is letters, digits, '-', '_' and '.', not starting with '.'.
+fn scenario_name(c: &mut Collector, written: Option<Spanned<String>>, file: &Path) -> String {
+    let at = written.as_ref().map(|n| n.referenced);
+    let name = written.map(|n| n.value).unwrap_or_else(|| {
+        file.file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "scenario".into())
+    });
+    let allowed = |ch: char| ch.is_ascii_alphanumeric() || "-_.".contains(ch);
+    if name.is_empty() || !name.chars().all(allowed) || name.starts_with('.') {
+        c.error(
+            at,
+            "name",
+            format!("'{name}' cannot name a report folder: use letters, digits, '-', '_', '.'"),
+        );
+    }
+    name
+}
+
+/// The event names a check's `at:` may use: the phases' and program's, and `liftoff` when
+/// the flight starts on the pad.
+fn check_event_names(
+    phases: &[Phase],
+    program: Option<&ThrustProgram>,
+    initial: &InitialState,
+) -> EventNames {
+    let mut names = possible_event_names(phases, program);
+    if let Some(first) = phases.first().filter(|p| starts_on_pad(initial, p)) {
+        use super::event_names::{LIFTOFF, in_phase};
+        names.known.insert(LIFTOFF.to_string());
+        names.known.insert(in_phase(&first.name, LIFTOFF));
+    }
+    names
+}
+
+/// The CSV's output interval, s, if the scenario sets one.
+fn output_interval(c: &mut Collector, output: Option<&Spanned<raw::OutputFile>>) -> Option<f64> {
+    output.map(|o| {
+        positive(c, &o.value.interval, Some(o.referenced), "output.interval");
+        o.value.interval.si
+    })
+}
+
 fn build(
     file: &Path,
     raw: raw::ScenarioFile,
@@ -225,89 +321,29 @@ fn build(
     let mut c = Collector::new(file);
     c.tree = tree_for(file, options);
     let mut errors = Vec::new();
-    let vehicle = match include(&mut c, file, raw.vehicle, "vehicle", edit) {
-        Ok(Some((v, vfile))) => match build_vehicle(&vfile, prefix_for(file, &vfile, "vehicle"), v)
-        {
-            Ok(v) => Some(v),
-            Err(e) => {
-                errors.extend(e.diagnostics);
-                None
-            }
-        },
-        Ok(None) => None,
-        Err(e) => {
-            errors.extend(e.diagnostics);
-            None
-        }
-    };
-    let no_engine = || ThrustProgram {
-        name: "no engine".into(),
-        segments: vec![],
-    };
-    let program = match raw
-        .propulsion
-        .map(|p| include(&mut c, file, p, "propulsion", edit))
-    {
-        None => Some(no_engine()),
-        Some(Ok(Some((p, pfile)))) => {
-            let propellant = vehicle.as_ref().map(|v| v.propellant_kg);
-            match build_program(
-                &pfile,
-                prefix_for(file, &pfile, "propulsion"),
-                p,
-                propellant,
-            ) {
-                Ok(p) => Some(p),
-                Err(e) => {
-                    errors.extend(e.diagnostics);
-                    None
-                }
-            }
-        }
-        Some(Ok(None)) => None,
-        Some(Err(e)) => {
-            errors.extend(e.diagnostics);
-            None
-        }
-    };
+    let vehicle = included_vehicle(&mut c, file, raw.vehicle, edit, &mut errors);
+    let propellant_kg = vehicle.as_ref().map(|v| v.propellant_kg);
+    let program = included_program(
+        &mut c,
+        file,
+        raw.propulsion,
+        propellant_kg,
+        edit,
+        &mut errors,
+    );
     let atmosphere = raw.atmosphere.model();
     let earth = build_earth(&mut c, raw.earth.as_ref());
     let solver = build_solver(&mut c, raw.solver.as_ref());
     let initial = build_initial(&mut c, raw.initial.as_ref());
-    let phases = build_phases(
-        &mut c,
-        raw.phases,
-        PhaseContext {
-            trajectory_checks: !raw.expect.is_empty(),
-            atmosphere,
-            vehicle: vehicle.as_ref(),
-            program: program.as_ref(),
-        },
-    );
-    let name_at = raw.name.as_ref().map(|n| n.referenced);
-    let name = raw.name.map(|n| n.value).unwrap_or_else(|| {
-        file.file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "scenario".into())
-    });
-    if name.is_empty()
-        || !name
-            .chars()
-            .all(|ch| ch.is_ascii_alphanumeric() || "-_.".contains(ch))
-        || name.starts_with('.')
-    {
-        c.error(
-            name_at,
-            "name",
-            format!("'{name}' cannot name a report folder: use letters, digits, '-', '_', '.'"),
-        );
-    }
-    let mut event_names = possible_event_names(&phases, program.as_ref());
-    if let Some(first) = phases.first().filter(|p| starts_on_pad(&initial, p)) {
-        use super::event_names::{LIFTOFF, in_phase};
-        event_names.known.insert(LIFTOFF.to_string());
-        event_names.known.insert(in_phase(&first.name, LIFTOFF));
-    }
+    let context = PhaseContext {
+        trajectory_checks: !raw.expect.is_empty(),
+        atmosphere,
+        vehicle: vehicle.as_ref(),
+        program: program.as_ref(),
+    };
+    let phases = build_phases(&mut c, raw.phases, context);
+    let name = scenario_name(&mut c, raw.name, file);
+    let event_names = check_event_names(&phases, program.as_ref(), &initial);
     let scope = AuditScope {
         vehicle: vehicle.as_ref(),
         program: program.as_ref(),
@@ -316,18 +352,10 @@ fn build(
     let checks = build_checks(&mut c, raw.expect, raw.audit, &event_names, &scope);
     let records = build_records(&mut c, raw.record, &event_names);
     let plots = build_plots(&mut c, raw.plots);
-    let output_interval_s = raw.output.as_ref().map(|o| {
-        positive(
-            &mut c,
-            &o.value.interval,
-            Some(o.referenced),
-            "output.interval",
-        );
-        o.value.interval.si
-    });
+    let output_interval_s = output_interval(&mut c, raw.output.as_ref());
     errors.extend(std::mem::take(&mut c.found));
-    let scenario = match (vehicle, program) {
-        (Some(vehicle), Some(program)) if errors.is_empty() => Scenario {
+    match (vehicle, program) {
+        (Some(vehicle), Some(program)) if errors.is_empty() => Ok(Scenario {
             name,
             description: raw.description.unwrap_or_default(),
             file: file.to_path_buf(),
@@ -342,19 +370,16 @@ fn build(
             records,
             plots,
             output_interval_s,
-        },
-        _ => {
-            return Err(InputError {
-                diagnostics: errors,
-            });
-        }
-    };
-    c.finish(scenario)
+        }),
+        _ => Err(InputError {
+            diagnostics: errors,
+        }),
+    }
 }
 
 /// Whether the flight starts on the pad (at rest on the surface, flown vertically): it then
 /// holds there until its thrust exceeds its weight, and records `liftoff`.
-fn starts_on_pad(initial: &super::model::InitialState, first: &super::model::Phase) -> bool {
+fn starts_on_pad(initial: &InitialState, first: &Phase) -> bool {
     initial.velocity_m_s == 0.0 && initial.altitude_m <= 0.0 && first.guidance.is_vertical()
 }
 
