@@ -16,6 +16,16 @@ pub enum EarthShape {
     Round,
 }
 
+impl EarthShape {
+    /// The scenario file's word for it (`earth: { shape: ... }`).
+    pub fn name(self) -> &'static str {
+        match self {
+            EarthShape::Flat => "flat",
+            EarthShape::Round => "round",
+        }
+    }
+}
+
 #[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
 pub enum GravityModel {
     /// g = g0 everywhere (the thesis's integrations).
@@ -24,6 +34,16 @@ pub enum GravityModel {
     /// g = GM / (R + y)^2; with the default GM = g0 R^2 this is g0 (R/(R+y))^2
     /// (thesis Section VII).
     InverseSquare,
+}
+
+impl GravityModel {
+    /// The scenario file's word for it (`earth: { gravity: ... }`).
+    pub fn name(self) -> &'static str {
+        match self {
+            GravityModel::Constant => "constant",
+            GravityModel::InverseSquare => "inverse_square",
+        }
+    }
 }
 
 /// The checked Earth model, SI.

@@ -49,10 +49,8 @@ impl Dimension {
     }
     /// The kind's name for a dimension ("a force"), or the exponents if none fits.
     pub fn describe(self) -> String {
-        KINDS
-            .iter()
-            .find(|k| k.0 == self)
-            .map(|k| k.1.to_string())
+        kind_info(self)
+            .map(|k| k.description.to_string())
             .unwrap_or_else(|| {
                 format!(
                     "a quantity of dimension L^{} M^{} T^{} angle^{}",
@@ -115,37 +113,6 @@ pub const UNITS: &[(&str, f64, Dimension)] = &[
     ("deg", std::f64::consts::PI / 180.0, A),
     ("rad", 1.0, A),
     ("%", 0.01, NONE),
-];
-
-/// The quantity kinds a scenario field can expect.
-const KINDS: &[(Dimension, &str, &str)] = &[
-    (L, "a length", "35 ft"),
-    (T, "a time", "40 s"),
-    (M, "a mass", "10500 lb"),
-    (FORCE, "a force", "52000 lbf"),
-    (PRESSURE, "a pressure", "6.3 psi"),
-    (A, "an angle", "60 deg"),
-    (Dimension::new(2, 0, 0, 0), "an area", "700 in^2"),
-    (Dimension::new(1, 0, -1, 0), "a velocity", "6440 ft/s"),
-    (Dimension::new(0, 0, -1, 1), "an angular rate", "2 deg/s"),
-    (
-        Dimension::new(1, 0, -2, 0),
-        "an acceleration",
-        "32.174 ft/s^2",
-    ),
-    (
-        Dimension::new(0, 1, -1, 0),
-        "a mass flow rate",
-        "262.5 lb/s",
-    ),
-    (Dimension::new(-3, 1, 0, 0), "a density", "1.225 kg/m^3"),
-    (
-        Dimension::new(3, 0, -2, 0),
-        "a gravitational parameter",
-        "3.986004418e14 m^3/s^2",
-    ),
-    (Dimension::new(1, 1, -1, 0), "an impulse", "2.1e6 lbf s"),
-    (NONE, "a dimensionless number", "0.7"),
 ];
 
 /// A parsed unit expression such as `lbf/ft^2`: its SI factor and dimension.
@@ -434,33 +401,59 @@ pub trait Kind {
     const DIMENSION: Dimension;
 }
 
+/// What the messages and the schema say of a kind: its dimension, how it is described, an
+/// example written with units, and the SI unit its values print in.
+struct KindInfo {
+    dimension: Dimension,
+    description: &'static str,
+    example: &'static str,
+    si_unit: &'static str,
+}
+
+/// The one table of quantity kinds: each becomes a marker type (`Length`, ...) and a row of
+/// [`KINDS`], from which [`Dimension::describe`], the examples and [`si_unit`] read.
 macro_rules! kinds {
-    ($($name:ident = $dim:expr;)*) => {$(
-        #[doc = concat!("Quantity kind marker: ", stringify!($name), ".")]
-        #[derive(Clone, Copy, Debug, PartialEq)]
-        pub struct $name;
-        impl Kind for $name {
-            const DIMENSION: Dimension = $dim;
-        }
-    )*};
+    ($($name:ident = $dim:expr, $description:literal, $example:literal, $si:literal;)*) => {
+        $(
+            #[doc = concat!("Quantity kind marker: ", $description, " (", $si, "), e.g. `", $example, "`.")]
+            #[derive(Clone, Copy, Debug, PartialEq)]
+            pub struct $name;
+            impl Kind for $name {
+                const DIMENSION: Dimension = $dim;
+            }
+        )*
+        /// The quantity kinds a scenario field can expect.
+        const KINDS: &[KindInfo] = &[$(KindInfo {
+            dimension: $dim,
+            description: $description,
+            example: $example,
+            si_unit: $si,
+        }),*];
+    };
 }
 
 kinds! {
-    Length = L;
-    Time = T;
-    Mass = M;
-    Force = FORCE;
-    Pressure = PRESSURE;
-    Angle = A;
-    Area = Dimension::new(2, 0, 0, 0);
-    Velocity = Dimension::new(1, 0, -1, 0);
-    AngularRate = Dimension::new(0, 0, -1, 1);
-    Acceleration = Dimension::new(1, 0, -2, 0);
-    MassFlowRate = Dimension::new(0, 1, -1, 0);
-    Density = Dimension::new(-3, 1, 0, 0);
-    GravitationalParameter = Dimension::new(3, 0, -2, 0);
-    Impulse = Dimension::new(1, 1, -1, 0);
-    Ratio = NONE;
+    Length = L, "a length", "35 ft", "m";
+    Time = T, "a time", "40 s", "s";
+    Mass = M, "a mass", "10500 lb", "kg";
+    Force = FORCE, "a force", "52000 lbf", "N";
+    Pressure = PRESSURE, "a pressure", "6.3 psi", "Pa";
+    Angle = A, "an angle", "60 deg", "rad";
+    Area = Dimension::new(2, 0, 0, 0), "an area", "700 in^2", "m^2";
+    Velocity = Dimension::new(1, 0, -1, 0), "a velocity", "6440 ft/s", "m/s";
+    AngularRate = Dimension::new(0, 0, -1, 1), "an angular rate", "2 deg/s", "rad/s";
+    Acceleration = Dimension::new(1, 0, -2, 0), "an acceleration", "32.174 ft/s^2", "m/s^2";
+    MassFlowRate = Dimension::new(0, 1, -1, 0), "a mass flow rate", "262.5 lb/s", "kg/s";
+    Density = Dimension::new(-3, 1, 0, 0), "a density", "1.225 kg/m^3", "kg/m^3";
+    GravitationalParameter = Dimension::new(3, 0, -2, 0), "a gravitational parameter",
+        "3.986004418e14 m^3/s^2", "m^3/s^2";
+    Impulse = Dimension::new(1, 1, -1, 0), "an impulse", "2.1e6 lbf s", "N s";
+    Ratio = NONE, "a dimensionless number", "0.7", "";
+}
+
+/// The row of [`KINDS`] of `dimension`, if it is a kind.
+fn kind_info(dimension: Dimension) -> Option<&'static KindInfo> {
+    KINDS.iter().find(|k| k.dimension == dimension)
 }
 
 /// A number with a unit, parsed from scenario text and held in SI.
@@ -503,31 +496,13 @@ impl<K: Kind> Quantity<K> {
     }
 }
 
-/// The SI unit text used to print a dimension.
+/// The SI unit text used to print a dimension (empty for a ratio or an unnamed dimension).
 pub fn si_unit(dimension: Dimension) -> &'static str {
-    match dimension {
-        d if d == L => "m",
-        d if d == T => "s",
-        d if d == M => "kg",
-        d if d == FORCE => "N",
-        d if d == PRESSURE => "Pa",
-        d if d == A => "rad",
-        d if d == Dimension::new(2, 0, 0, 0) => "m^2",
-        d if d == Dimension::new(1, 0, -1, 0) => "m/s",
-        d if d == Dimension::new(1, 0, -2, 0) => "m/s^2",
-        d if d == Dimension::new(0, 1, -1, 0) => "kg/s",
-        d if d == Dimension::new(-3, 1, 0, 0) => "kg/m^3",
-        d if d == Dimension::new(1, 1, -1, 0) => "N s",
-        _ => "",
-    }
+    kind_info(dimension).map_or("", |k| k.si_unit)
 }
 
 fn example(dimension: Dimension) -> &'static str {
-    KINDS
-        .iter()
-        .find(|k| k.0 == dimension)
-        .map(|k| k.2)
-        .unwrap_or("1 m")
+    kind_info(dimension).map_or("1 m", |k| k.example)
 }
 
 impl<K: Kind> fmt::Display for Quantity<K> {

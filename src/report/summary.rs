@@ -104,9 +104,9 @@ pub fn summary_json(
                 .map(|(k, v)| (k.to_string(), Value::String(v)))
                 .collect::<Map<String, Value>>(),
             "thrust_program": sc.program.name,
-            "earth_shape": format!("{:?}", sc.earth.shape).to_lowercase(),
-            "gravity": format!("{:?}", sc.earth.gravity).to_lowercase(),
-            "integrator": format!("{:?}", sc.solver.method).to_lowercase(),
+            "earth_shape": sc.earth.shape.name(),
+            "gravity": sc.earth.gravity.name(),
+            "integrator": sc.solver.method.name(),
             "rtol": number(sc.solver.rtol),
             "atol": number(sc.solver.atol),
         },

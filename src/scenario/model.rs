@@ -55,6 +55,16 @@ pub enum Method {
     Dopri5,
 }
 
+impl Method {
+    /// The scenario file's word for it (`solver: { method: ... }`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Dop853 => "dop853",
+            Method::Dopri5 => "dopri5",
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverSettings {
     pub method: Method,
