@@ -93,10 +93,32 @@ const SPREITER_K: f64 = 0.86;
 pub fn evaluate(audit: &ModelAudit, sc: &Scenario) -> Result<f64, String> {
     use ModelQuantity::*;
     let q = &audit.quantity;
+    match q {
+        GrossMass | PropellantFraction | WeightPerArea | Fineness | NoseHalfAngle
+        | BodyWettedArea | TipChord(_) => mass_or_geometry(q, sc),
+        WaveDragFactor
+        | InducedDragPerDegreeSquared
+        | LiftSlopePerDegree
+        | ZeroLiftDrag(_)
+        | AlphaForMaxLiftToDrag(_)
+        | MaxLiftDragIncidence(_)
+        | AlphaMaxImpliedZeroLiftDrag(_)
+        | InducedDragPerLiftSquared => aerodynamic(q, sc),
+        SeaLevelThrust(_)
+        | IspThrust(_)
+        | ChamberPressureFromExit(_)
+        | BurnTime(_)
+        | OptimumExpansionAltitude(_)
+        | SpeedOfSound(_)
+        | Mach(_) => propulsion_or_air(audit, sc),
+        _ => stability_constant(q, sc),
+    }
+}
+
+/// A quantity of the vehicle's masses or of its Table I geometry.
+fn mass_or_geometry(q: &ModelQuantity, sc: &Scenario) -> Result<f64, String> {
+    use ModelQuantity::*;
     let v = &sc.vehicle;
-    let lcp = |s: &StabilityFt| s.l_cg - 0.5 * s.d;
-    let trapezoid_arm =
-        stability::TAIL_LIFT_ARM_PER_ROOT_CHORD * TRAPEZOID_CHORD_SQUARED_PER_AREA.sqrt();
     Ok(match q {
         GrossMass => v.launch_mass_kg,
         PropellantFraction => v.propellant_kg / v.launch_mass_kg,
@@ -107,6 +129,20 @@ pub fn evaluate(audit: &ModelAudit, sc: &Scenario) -> Result<f64, String> {
         NoseHalfAngle => geometry(sc)?.body.nose_half_angle_rad(),
         BodyWettedArea => geometry(sc)?.body.wetted_area_m2(),
         TipChord(which) => surface(geometry(sc)?, *which)?.tip_chord_m(),
+        _ => {
+            return Err(format!(
+                "{} is not a quantity of the masses or the geometry",
+                q.label()
+            ));
+        }
+    })
+}
+
+/// A quantity of the aerodynamic build-up (Sections IV-V) or of Table I's alpha_max.
+fn aerodynamic(q: &ModelQuantity, sc: &Scenario) -> Result<f64, String> {
+    use ModelQuantity::*;
+    let v = &sc.vehicle;
+    Ok(match q {
         WaveDragFactor => {
             let g = geometry(sc)?;
             let s = g
@@ -118,6 +154,50 @@ pub fn evaluate(audit: &ModelAudit, sc: &Scenario) -> Result<f64, String> {
         }
         InducedDragPerDegreeSquared => 4.0 * (std::f64::consts::PI / 180.0).powi(2),
         LiftSlopePerDegree => 4.0 * std::f64::consts::PI / 180.0,
+        ZeroLiftDrag(at) => zero_lift_drag(sc, at.mach)?,
+        AlphaForMaxLiftToDrag(at) => match &v.aerodynamics.model {
+            AeroModel::BuildUp(b) => b
+                .alpha_for_max_lift_to_drag(&FlightCondition::sea_level(at.mach, 0.0))
+                .ok_or("no maximum L/D at this Mach number")?,
+            AeroModel::Tables { .. } => return Err("needs the build-up aerodynamics".into()),
+        },
+        MaxLiftDragIncidence(at) => match &v.aerodynamics.model {
+            AeroModel::BuildUp(b) => {
+                surface(geometry(sc)?, SurfaceName::Wing)?;
+                let c = FlightCondition::sea_level(at.mach, 0.0);
+                let cd0 = at.zero_lift_drag.unwrap_or(b.drag(&c).zero_lift());
+                let per_rad2 = b
+                    .drag(&FlightCondition {
+                        alpha_rad: 1.0,
+                        ..c
+                    })
+                    .wing_induced;
+                if per_rad2 <= 0.0 {
+                    return Err("no induced drag at this Mach number (subsonic)".into());
+                }
+                (cd0 / per_rad2).sqrt()
+            }
+            AeroModel::Tables { .. } => return Err("needs the build-up aerodynamics".into()),
+        },
+        AlphaMaxImpliedZeroLiftDrag(at) => {
+            let g = geometry(sc)?;
+            let w = surface(g, SurfaceName::Wing)?;
+            let alpha = w.alpha_max_rad.ok_or("the wing gives no alpha_max")?;
+            let beta = stability::beta(at.mach);
+            4.0 * alpha * alpha / beta * w.area_m2 / g.body.diameter_m.powi(2)
+        }
+        InducedDragPerLiftSquared => 0.25,
+        _ => return Err(format!("{} is not an aerodynamic quantity", q.label())),
+    })
+}
+
+/// A constant of the stability equations (Section III, Eqs. 3-8) or a centre of pressure.
+fn stability_constant(q: &ModelQuantity, sc: &Scenario) -> Result<f64, String> {
+    use ModelQuantity::*;
+    let lcp = |s: &StabilityFt| s.l_cg - 0.5 * s.d;
+    let trapezoid_arm =
+        stability::TAIL_LIFT_ARM_PER_ROOT_CHORD * TRAPEZOID_CHORD_SQUARED_PER_AREA.sqrt();
+    Ok(match q {
         RequiredCenterOfPressure => lcp(&stability_ft(geometry(sc)?)?) * FT,
         Eq3LinearCoefficient(at) => 3.0 * ft(at) / DELTA_CHORD_SQUARED_PER_AREA.sqrt(),
         Eq3Constant(at) => stability_ft(geometry(sc)?)?.eq3_constant(ft(at)),
@@ -156,39 +236,15 @@ pub fn evaluate(audit: &ModelAudit, sc: &Scenario) -> Result<f64, String> {
             at.mach,
             stability::nose_lift_slope_on_d2(),
         ),
-        ZeroLiftDrag(at) => zero_lift_drag(sc, at.mach)?,
-        AlphaForMaxLiftToDrag(at) => match &v.aerodynamics.model {
-            AeroModel::BuildUp(b) => b
-                .alpha_for_max_lift_to_drag(&FlightCondition::sea_level(at.mach, 0.0))
-                .ok_or("no maximum L/D at this Mach number")?,
-            AeroModel::Tables { .. } => return Err("needs the build-up aerodynamics".into()),
-        },
-        MaxLiftDragIncidence(at) => match &v.aerodynamics.model {
-            AeroModel::BuildUp(b) => {
-                surface(geometry(sc)?, SurfaceName::Wing)?;
-                let c = FlightCondition::sea_level(at.mach, 0.0);
-                let cd0 = at.zero_lift_drag.unwrap_or(b.drag(&c).zero_lift());
-                let per_rad2 = b
-                    .drag(&FlightCondition {
-                        alpha_rad: 1.0,
-                        ..c
-                    })
-                    .wing_induced;
-                if per_rad2 <= 0.0 {
-                    return Err("no induced drag at this Mach number (subsonic)".into());
-                }
-                (cd0 / per_rad2).sqrt()
-            }
-            AeroModel::Tables { .. } => return Err("needs the build-up aerodynamics".into()),
-        },
-        AlphaMaxImpliedZeroLiftDrag(at) => {
-            let g = geometry(sc)?;
-            let w = surface(g, SurfaceName::Wing)?;
-            let alpha = w.alpha_max_rad.ok_or("the wing gives no alpha_max")?;
-            let beta = stability::beta(at.mach);
-            4.0 * alpha * alpha / beta * w.area_m2 / g.body.diameter_m.powi(2)
-        }
-        InducedDragPerLiftSquared => 0.25,
+        _ => return Err(format!("{} is not a stability constant", q.label())),
+    })
+}
+
+/// A quantity of a thrust segment (Table II, Section VI) or of the atmosphere.
+fn propulsion_or_air(audit: &ModelAudit, sc: &Scenario) -> Result<f64, String> {
+    use ModelQuantity::*;
+    let q = &audit.quantity;
+    Ok(match q {
         IspThrust(s) => segment(sc, audit)?.burn_rate_kg_s * STANDARD_GRAVITY * s.isp.si,
         ChamberPressureFromExit(n) => {
             exit_pressure(sc, audit)? / exit_to_chamber_pressure(n.expansion_ratio, n.gamma)?
@@ -206,6 +262,12 @@ pub fn evaluate(audit: &ModelAudit, sc: &Scenario) -> Result<f64, String> {
         }
         SpeedOfSound(f) => audit.atmosphere.ambient(f.altitude.si).speed_of_sound_m_s,
         Mach(f) => f.velocity.si / audit.atmosphere.ambient(f.altitude.si).speed_of_sound_m_s,
+        _ => {
+            return Err(format!(
+                "{} is not a quantity of a thrust segment or the air",
+                q.label()
+            ));
+        }
     })
 }
 

@@ -90,6 +90,16 @@ pub fn edit_distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
+/// Whether `name` can name a report folder on every platform wingrange writes to: letters,
+/// digits, '-', '_' and '.', not empty and not starting with '.' (no hidden folder, no `..`).
+pub fn is_folder_name(name: &str) -> bool {
+    !name.is_empty()
+        && !name.starts_with('.')
+        && name
+            .chars()
+            .all(|ch| ch.is_ascii_alphanumeric() || "-_.".contains(ch))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -109,3 +119,4 @@ mod tests {
         assert_eq!(message("one\ntwo\u{7}\tx\r"), "one\ntwo\\u{7}\tx\\r");
     }
 }
+

@@ -140,73 +140,22 @@ pub fn load(file: &Path, options: &LoadOptions) -> Result<Option<Study>, InputEr
     };
     let base = scenario::load_with(file, options)?;
     let mut errors = Vec::new();
-    let name = match &sf.name {
-        Some(n) => {
-            let ok = !n.value.is_empty()
-                && n.value
-                    .chars()
-                    .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
-                && !n.value.starts_with('.');
-            if !ok {
-                errors.push(diag(
-                    file,
-                    Some(n.referenced),
-                    "study.name",
-                    format!(
-                        "'{}' cannot name a report folder: use letters, digits, '-', '_', '.'",
-                        crate::text::bounded(&crate::text::escape_controls(&n.value), 80)
-                    ),
-                ));
-            }
-            n.value.clone()
-        }
-        None => base.name.clone(),
-    };
+    let name = study_name(file, sf.name.as_ref(), &base.name, &mut errors);
     let mut seen: BTreeSet<String> = BTreeSet::new();
-    let mut axes = Vec::new();
-    for (k, a) in sf.sweep.iter().enumerate() {
-        let at = format!("study.sweep[{k}]");
-        let paths = parse_paths(file, &a.set, &format!("{at}.set"), &mut errors);
-        for p in &paths {
-            if !seen.insert(p.to_string()) {
-                errors.push(diag(
-                    file,
-                    Some(a.set.referenced),
-                    &format!("{at}.set"),
-                    format!("`{p}` is set by two axes"),
-                ));
-            }
-        }
-        let values = match &a.values.value {
-            raw::study::Values::List(v) => v.clone(),
-            raw::study::Values::Range(r) => sweep::range_values(r).unwrap_or_else(|e| {
-                errors.push(diag(
-                    file,
-                    Some(a.values.referenced),
-                    &format!("{at}.values"),
-                    e,
-                ));
-                Vec::new()
-            }),
-        };
-        if values.is_empty() && matches!(a.values.value, raw::study::Values::List(_)) {
-            errors.push(diag(
+    let axes = sf
+        .sweep
+        .iter()
+        .enumerate()
+        .map(|(k, a)| {
+            build_axis(
                 file,
-                Some(a.values.referenced),
-                &format!("{at}.values"),
-                "an axis needs at least one value".into(),
-            ));
-        }
-        let name = a
-            .name
-            .clone()
-            .unwrap_or_else(|| paths.first().map(|p| p.to_string()).unwrap_or_default());
-        axes.push(Axis {
-            name,
-            paths,
-            values,
-        });
-    }
+                a,
+                &format!("study.sweep[{k}]"),
+                &mut seen,
+                &mut errors,
+            )
+        })
+        .collect::<Vec<_>>();
     let results: Vec<ResultSpec> = if sf.results.is_empty() {
         DEFAULT_RESULTS
             .iter()
@@ -236,41 +185,7 @@ pub fn load(file: &Path, options: &LoadOptions) -> Result<Option<Study>, InputEr
         0
     });
     let members = monte_carlo.as_ref().map_or(members, |m| m.samples);
-    {
-        // Every value on its own, with the other fields as written: a path that does not
-        // exist or a value the field refuses is the study's error, not a member's.
-        for a in &axes {
-            for (k, v) in a.values.iter().enumerate() {
-                let overrides: Vec<Override> = a
-                    .paths
-                    .iter()
-                    .map(|p| Override {
-                        path: p.clone(),
-                        value: v.yaml.clone(),
-                        origin: format!("study axis {} value [{k}] ({})", a.name, v.shown),
-                    })
-                    .collect();
-                errors.extend(own_problems(file, options, &overrides));
-            }
-        }
-        if let Some(o) = &optimize {
-            for b in &o.over {
-                for x in [b.min, b.max] {
-                    let v = sweep::with_unit(x, &b.unit);
-                    let overrides: Vec<Override> = b
-                        .paths
-                        .iter()
-                        .map(|p| Override {
-                            path: p.clone(),
-                            value: v.yaml.clone(),
-                            origin: format!("study optimize bound {} ({})", b.name, v.shown),
-                        })
-                        .collect();
-                    errors.extend(own_problems(file, options, &overrides));
-                }
-            }
-        }
-    }
+    errors.extend(values_on_their_own(file, options, &axes, optimize.as_ref()));
     let mut study = Study {
         name,
         file: file.to_path_buf(),
@@ -290,6 +205,111 @@ pub fn load(file: &Path, options: &LoadOptions) -> Result<Option<Study>, InputEr
         });
     }
     Ok(Some(study))
+}
+
+/// The study's report folder name: as written (refused unless it can name a folder), else
+/// the scenario's.
+fn study_name(
+    file: &Path,
+    written: Option<&Spanned<String>>,
+    scenario_name: &str,
+    errors: &mut Vec<Diagnostic>,
+) -> String {
+    let Some(n) = written else {
+        return scenario_name.to_string();
+    };
+    if !crate::text::is_folder_name(&n.value) {
+        errors.push(diag(
+            file,
+            Some(n.referenced),
+            "study.name",
+            format!(
+                "'{}' cannot name a report folder: use letters, digits, '-', '_', '.'",
+                crate::text::bounded(&crate::text::escape_controls(&n.value), 80)
+            ),
+        ));
+    }
+    n.value.clone()
+}
+
+/// One axis of the sweep (`at` is its field path): its paths (each set by one axis only, as
+/// recorded in `seen`), its values, its name.
+fn build_axis(
+    file: &Path,
+    a: &raw::study::AxisFile,
+    at: &str,
+    seen: &mut BTreeSet<String>,
+    errors: &mut Vec<Diagnostic>,
+) -> Axis {
+    let paths = parse_paths(file, &a.set, &format!("{at}.set"), errors);
+    for p in &paths {
+        if !seen.insert(p.to_string()) {
+            let message = format!("`{p}` is set by two axes");
+            errors.push(diag(
+                file,
+                Some(a.set.referenced),
+                &format!("{at}.set"),
+                message,
+            ));
+        }
+    }
+    let values_at = Some(a.values.referenced);
+    let values = match &a.values.value {
+        raw::study::Values::List(v) => v.clone(),
+        raw::study::Values::Range(r) => sweep::range_values(r).unwrap_or_else(|e| {
+            errors.push(diag(file, values_at, &format!("{at}.values"), e));
+            Vec::new()
+        }),
+    };
+    if values.is_empty() && matches!(a.values.value, raw::study::Values::List(_)) {
+        let message = "an axis needs at least one value".to_string();
+        errors.push(diag(file, values_at, &format!("{at}.values"), message));
+    }
+    let name = a
+        .name
+        .clone()
+        .unwrap_or_else(|| paths.first().map(|p| p.to_string()).unwrap_or_default());
+    Axis {
+        name,
+        paths,
+        values,
+    }
+}
+
+/// Every axis value and optimiser bound tried on its own, the other fields as written: a
+/// path that does not exist or a value the field refuses is the study's error, not a
+/// member's.
+fn values_on_their_own(
+    file: &Path,
+    options: &LoadOptions,
+    axes: &[Axis],
+    optimize: Option<&Optimize>,
+) -> Vec<Diagnostic> {
+    let set = |paths: &[FieldPath], value: &raw::study::Scalar, origin: String| -> Vec<Override> {
+        paths
+            .iter()
+            .map(|p| Override {
+                path: p.clone(),
+                value: value.yaml.clone(),
+                origin: origin.clone(),
+            })
+            .collect()
+    };
+    let mut errors = Vec::new();
+    for a in axes {
+        for (k, v) in a.values.iter().enumerate() {
+            let origin = format!("study axis {} value [{k}] ({})", a.name, v.shown);
+            errors.extend(own_problems(file, options, &set(&a.paths, v, origin)));
+        }
+    }
+    for b in optimize.map_or(&[][..], |o| &o.over) {
+        for x in [b.min, b.max] {
+            let v = sweep::with_unit(x, &b.unit);
+            let origin = format!("study optimize bound {} ({})", b.name, v.shown);
+            errors.extend(own_problems(file, options, &set(&b.paths, &v, origin)));
+        }
+    }
+    errors
 }
 
 /// A width of a dispersion: `1 %` of the base value, or a quantity in the base's dimension;
@@ -476,63 +496,12 @@ fn build_optimize(
             "name at least one field to vary".into(),
         ));
     }
-    let mut over = Vec::new();
-    for (k, b) in o.over.iter().enumerate() {
-        let at = format!("study.optimize.over[{k}]");
-        let paths = parse_paths(file, &b.set, &format!("{at}.set"), errors);
-        for p in &paths {
-            if !seen.insert(p.to_string()) {
-                errors.push(diag(
-                    file,
-                    Some(b.set.referenced),
-                    &format!("{at}.set"),
-                    format!("`{p}` is set twice (by the sweep or another bound)"),
-                ));
-            }
-        }
-        let lo = sweep::written(&b.min.value.shown);
-        let hi = sweep::written(&b.max.value.shown);
-        let (lo, hi) = match (lo, hi) {
-            (Ok(lo), Ok(hi)) => (lo, hi),
-            (Err(e), _) => {
-                errors.push(diag(file, Some(b.min.referenced), &format!("{at}.min"), e));
-                continue;
-            }
-            (_, Err(e)) => {
-                errors.push(diag(file, Some(b.max.referenced), &format!("{at}.max"), e));
-                continue;
-            }
-        };
-        if lo.dimension != hi.dimension {
-            errors.push(diag(
-                file,
-                Some(b.max.referenced),
-                &format!("{at}.max"),
-                "`max` is not of the dimension of `min`".into(),
-            ));
-            continue;
-        }
-        let max = hi.number * hi.factor / lo.factor;
-        if max.is_nan() || max <= lo.number {
-            errors.push(diag(
-                file,
-                Some(b.max.referenced),
-                &format!("{at}.max"),
-                "`max` must be larger than `min`".into(),
-            ));
-            continue;
-        }
-        over.push(Bound {
-            name: b
-                .name
-                .clone()
-                .unwrap_or_else(|| paths.first().map(|p| p.to_string()).unwrap_or_default()),
-            paths,
-            min: lo.number,
-            max,
-            unit: lo.unit,
-        });
-    }
+    let over: Vec<Bound> = (o.over.iter().enumerate())
+        .filter_map(|(k, b)| {
+            let at = format!("study.optimize.over[{k}]");
+            build_bound(file, b, &at, seen, errors)
+        })
+        .collect();
     let tolerance = o.tolerance.unwrap_or_else(|| {
         over.first()
             .map_or(1e-6, |b| 1e-6 * b.min.abs().max(b.max.abs()).max(1e-300))
@@ -560,6 +529,62 @@ fn build_optimize(
         over,
         tolerance,
         max_evaluations,
+    })
+}
+
+/// One field the optimiser varies (`at` is its field path): its paths (each set once, as
+/// recorded in `seen`), and `min` < `max` of one dimension, in `min`'s unit.
+fn build_bound(
+    file: &Path,
+    b: &raw::study::BoundFile,
+    at: &str,
+    seen: &mut BTreeSet<String>,
+    errors: &mut Vec<Diagnostic>,
+) -> Option<Bound> {
+    let paths = parse_paths(file, &b.set, &format!("{at}.set"), errors);
+    for p in &paths {
+        if !seen.insert(p.to_string()) {
+            let message = format!("`{p}` is set twice (by the sweep or another bound)");
+            errors.push(diag(
+                file,
+                Some(b.set.referenced),
+                &format!("{at}.set"),
+                message,
+            ));
+        }
+    }
+    let mut refuse = |at_max: bool, message: String| {
+        let (place, field) = if at_max {
+            (b.max.referenced, "max")
+        } else {
+            (b.min.referenced, "min")
+        };
+        errors.push(diag(file, Some(place), &format!("{at}.{field}"), message));
+        None
+    };
+    let lo = match sweep::written(&b.min.value.shown) {
+        Ok(lo) => lo,
+        Err(e) => return refuse(false, e),
+    };
+    let hi = match sweep::written(&b.max.value.shown) {
+        Ok(hi) => hi,
+        Err(e) => return refuse(true, e),
+    };
+    if lo.dimension != hi.dimension {
+        return refuse(true, "`max` is not of the dimension of `min`".into());
+    }
+    let max = hi.number * hi.factor / lo.factor;
+    if max.is_nan() || max <= lo.number {
+        return refuse(true, "`max` must be larger than `min`".into());
+    }
+    let name = (b.name.clone())
+        .unwrap_or_else(|| paths.first().map(|p| p.to_string()).unwrap_or_default());
+    Some(Bound {
+        name,
+        paths,
+        min: lo.number,
+        max,
+        unit: lo.unit,
     })
 }
 

@@ -277,8 +277,7 @@ fn scenario_name(c: &mut Collector, written: Option<Spanned<String>>, file: &Pat
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| "scenario".into())
     });
-    let allowed = |ch: char| ch.is_ascii_alphanumeric() || "-_.".contains(ch);
-    if name.is_empty() || !name.chars().all(allowed) || name.starts_with('.') {
+    if !crate::text::is_folder_name(&name) {
         c.error(
             at,
             "name",
