@@ -119,4 +119,3 @@ mod tests {
         assert_eq!(message("one\ntwo\u{7}\tx\r"), "one\ntwo\\u{7}\tx\\r");
     }
 }
-

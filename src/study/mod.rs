@@ -232,6 +232,31 @@ fn study_name(
     n.value.clone()
 }
 
+/// The field paths of `set` (the `set` field of the axis or bound at `at`), each refused
+/// with `twice` when an earlier axis or bound has set it already (`seen` records them).
+fn set_once(
+    file: &Path,
+    set: &Spanned<raw::study::OneOrMany>,
+    at: &str,
+    seen: &mut BTreeSet<String>,
+    errors: &mut Vec<Diagnostic>,
+    twice: &str,
+) -> Vec<FieldPath> {
+    let paths = parse_paths(file, set, &format!("{at}.set"), errors);
+    for p in &paths {
+        if !seen.insert(p.to_string()) {
+            let message = format!("`{p}` {twice}");
+            errors.push(diag(
+                file,
+                Some(set.referenced),
+                &format!("{at}.set"),
+                message,
+            ));
+        }
+    }
+    paths
+}
+
 /// One axis of the sweep (`at` is its field path): its paths (each set by one axis only, as
 /// recorded in `seen`), its values, its name.
 fn build_axis(
@@ -241,18 +266,7 @@ fn build_axis(
     seen: &mut BTreeSet<String>,
     errors: &mut Vec<Diagnostic>,
 ) -> Axis {
-    let paths = parse_paths(file, &a.set, &format!("{at}.set"), errors);
-    for p in &paths {
-        if !seen.insert(p.to_string()) {
-            let message = format!("`{p}` is set by two axes");
-            errors.push(diag(
-                file,
-                Some(a.set.referenced),
-                &format!("{at}.set"),
-                message,
-            ));
-        }
-    }
+    let paths = set_once(file, &a.set, at, seen, errors, "is set by two axes");
     let values_at = Some(a.values.referenced);
     let values = match &a.values.value {
         raw::study::Values::List(v) => v.clone(),
@@ -541,18 +555,14 @@ fn build_bound(
     seen: &mut BTreeSet<String>,
     errors: &mut Vec<Diagnostic>,
 ) -> Option<Bound> {
-    let paths = parse_paths(file, &b.set, &format!("{at}.set"), errors);
-    for p in &paths {
-        if !seen.insert(p.to_string()) {
-            let message = format!("`{p}` is set twice (by the sweep or another bound)");
-            errors.push(diag(
-                file,
-                Some(b.set.referenced),
-                &format!("{at}.set"),
-                message,
-            ));
-        }
-    }
+    let paths = set_once(
+        file,
+        &b.set,
+        at,
+        seen,
+        errors,
+        "is set twice (by the sweep or another bound)",
+    );
     let mut refuse = |at_max: bool, message: String| {
         let (place, field) = if at_max {
             (b.max.referenced, "max")
