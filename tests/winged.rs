@@ -76,6 +76,37 @@ fn the_lift_limited_transition_is_located_to_1e_9_s() {
     assert!(burnout.state.flight_path_angle_rad < 30.0_f64.to_radians() - 1e-3);
 }
 
+/// At 27 deg, configuration A, Case I, the instantaneous turn puts theta exactly on the angle
+/// the climb must hold, and the wing cannot yet hold it (M 0.83): the climb starts at
+/// alpha_max, theta dips and is back on 27 deg 0.03 s later, inside the first step. That
+/// return must be located (`climb.lift_recovered`) and the path held after it. Before a start
+/// on a watched function's root was read on the side the flight departs to, the ends of that
+/// step (0, then above) hid the crossing: the wing stayed at alpha_max and the vehicle looped
+/// (a range of -294,282 ft in the fine sweep, between 1,429,434 ft at 26 deg and 1,500,740 ft
+/// at 28 deg).
+#[test]
+fn a_climb_limited_at_its_own_angle_recovers_inside_its_first_step() {
+    let sc = scenario(&climb_and_glide("i", 27.0, "{ max_lift_drag: {} }"));
+    let t = fly(&sc);
+    let limited = event(&t, "climb.lift_limited").time_s;
+    let recovered = event(&t, "climb.lift_recovered").time_s;
+    assert!(
+        recovered > limited && recovered < limited + 1.0,
+        "limited at {limited} s, recovered at {recovered} s"
+    );
+    assert!(t.warnings.is_empty(), "{:?}", t.warnings);
+    let (climb, target) = (phase_index(&sc, "climb"), 27.0_f64.to_radians());
+    for s in (t.samples.iter()).filter(|s| s.phase == climb && s.time_s > recovered) {
+        let gap = (s.state.flight_path_angle_rad - target).abs();
+        assert!(gap <= 1e-9, "t = {}: theta off by {gap} rad", s.time_s);
+    }
+    let range_ft = event(&t, "impact").state.range_m / 0.3048;
+    assert!(
+        (1_429_434.0..1_500_740.0).contains(&range_ft),
+        "range {range_ft} ft, not between the 26 and 28 deg members'"
+    );
+}
+
 #[test]
 fn the_max_lift_drag_glide_flies_the_incidence_of_inspect_max_ld() {
     let sc = scenario(&climb_and_glide("i", 40.0, "{ max_lift_drag: {} }"));

@@ -5,7 +5,7 @@
 //! one step past the event; the event itself is then located by [`super::locate`].
 
 use super::dynamics::{Dynamics, StateVector};
-use super::events::crosses;
+use super::events::{crosses, departing_value};
 use crate::scenario::Direction;
 use crate::scenario::{Method, SolverSettings};
 use ode_solvers::{Dop853, Dopri5, OutputType, System};
@@ -200,10 +200,25 @@ pub fn integrate_leg(
     first_step: Option<f64>,
 ) -> Result<Leg, LegFailure> {
     let mut derivatives = EndDerivatives::default();
+    let mut start_rhs = 0;
+    let start: Vec<f64> = {
+        let mut f0 = None;
+        let mut derivative = || {
+            *f0.get_or_insert_with(|| {
+                start_rhs += 1;
+                let mut f = StateVector::zeros();
+                dynamics.vector_derivative(t0, &y0, &mut f);
+                f
+            })
+        };
+        (events.iter())
+            .map(|e| departing_value(*e, (t0, &y0), &mut derivative))
+            .collect()
+    };
     let watcher = Watcher {
         dynamics,
         events,
-        last: events.iter().map(|e| e.value(t0, &y0)).collect(),
+        last: start.clone(),
         derivatives: &mut derivatives,
     };
     if t1 <= t0 {
@@ -252,12 +267,12 @@ pub fn integrate_leg(
         }
         failure
     })?;
-    let stop = classify(&times, &states, events);
+    let stop = classify(&times, &states, events, &start);
     Ok(Leg {
         times,
         states,
         stats: SolverStats {
-            rhs_evaluations: u64::from(stats.num_eval),
+            rhs_evaluations: u64::from(stats.num_eval) + start_rhs,
             accepted_steps: u64::from(stats.accepted_steps),
             rejected_steps: u64::from(stats.rejected_steps),
         },
@@ -295,8 +310,14 @@ impl LegFailure {
 }
 
 /// Why the leg ended, from its last two points (the watcher itself is consumed by the
-/// solver, so its verdict is recomputed from the output).
-fn classify(times: &[f64], states: &[StateVector], events: &[&dyn EventFunction]) -> Stop {
+/// solver, so its verdict is recomputed from the output); `start` holds the watched values
+/// at the leg's start as the watcher took them ([`departing_value`]).
+fn classify(
+    times: &[f64],
+    states: &[StateVector],
+    events: &[&dyn EventFunction],
+    start: &[f64],
+) -> Stop {
     let n = states.len();
     if n == 0 {
         return Stop::Reached;
@@ -306,12 +327,13 @@ fn classify(times: &[f64], states: &[StateVector], events: &[&dyn EventFunction]
     }
     if n >= 2 {
         let (ta, tb) = (times[n - 2], times[n - 1]);
-        let fired = events.iter().any(|e| {
-            crosses(
-                e.value(ta, &states[n - 2]),
-                e.value(tb, &states[n - 1]),
-                e.direction(),
-            )
+        let fired = events.iter().zip(start).any(|(e, at_start)| {
+            let before = if n == 2 {
+                *at_start
+            } else {
+                e.value(ta, &states[n - 2])
+            };
+            crosses(before, e.value(tb, &states[n - 1]), e.direction())
         });
         if fired {
             return Stop::Event;

@@ -23,7 +23,7 @@
 //! the condition holds in the state handed to the next phase.
 
 use super::dynamics::{Dynamics, StateVector};
-use super::events::crosses;
+use super::events::{crosses, departing_value};
 use super::integrate::{EventFunction, LegFailure, SolverStats, StepPoint, integrate_leg};
 use crate::scenario::SolverSettings;
 
@@ -218,16 +218,25 @@ pub fn locate_first(
         start: (a.t, a.y),
         stats: SolverStats::default(),
     };
+    let mut fa = a.f;
+    let mut derivative =
+        || *fa.get_or_insert_with(|| with_derivative(a, dynamics, &mut stepper.stats).1);
+    let at_start: Vec<f64> = (events.iter())
+        .map(|e| departing_value(*e, (a.t, &a.y), &mut derivative))
+        .collect();
     let changing: Vec<usize> = (0..events.len())
         .filter(|&i| {
-            let e = events[i];
-            crosses(e.value(a.t, &a.y), e.value(b.t, &b.y), e.direction())
+            crosses(
+                at_start[i],
+                events[i].value(b.t, &b.y),
+                events[i].direction(),
+            )
         })
         .collect();
     if changing.is_empty() {
         return Ok(None);
     }
-    let (pa, fa) = with_derivative(a, dynamics, &mut stepper.stats);
+    let (pa, fa) = with_derivative(StepPoint { f: fa, ..a }, dynamics, &mut stepper.stats);
     let (pb, fb) = with_derivative(b, dynamics, &mut stepper.stats);
     let hermite = Hermite {
         a: pa,
@@ -243,7 +252,7 @@ pub fn locate_first(
     let mut best: Option<Located> = None;
     for (index, first) in order {
         let event = events[index];
-        let ga = event.value(a.t, &a.y);
+        let ga = at_start[index];
         let (mut end, mut g_end, mut y_end) = (b.t, event.value(b.t, &b.y), b.y);
         // An earlier event found already bounds the search.
         if let Some(found) = &best {
