@@ -4,6 +4,9 @@
 use std::fmt::Write;
 use std::path::Path;
 use wingrange::report::csv::{COLUMNS, values};
+use wingrange::scenario::Scenario;
+use wingrange::scenario::event_names::predicted_event_names;
+use wingrange::sim::Trajectory;
 use wingrange::suite;
 use wingrange::units::significant;
 use wingrange::validate::Verdict;
@@ -28,6 +31,24 @@ fn snapshot_settings() -> insta::Settings {
     settings.set_snapshot_path(concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"));
     settings.set_prepend_module_to_snapshot(false);
     settings
+}
+
+/// One definition of event names: every name and alias a run records is one the loader
+/// predicts, so a check's `at:` can name every event that happens (and the loader refuses
+/// only names that cannot). A bare name that several phases can record is predicted as
+/// ambiguous (an `at:` must then name the phase).
+fn every_recorded_name_is_predicted(sc: &Scenario, traj: &Trajectory) {
+    let predicted = predicted_event_names(&sc.phases, Some(&sc.program), &sc.initial);
+    for e in &traj.events {
+        for name in std::iter::once(&e.name).chain(&e.aliases) {
+            assert!(
+                predicted.known.contains(name) || predicted.ambiguous.contains_key(name),
+                "{}: the run records `{name}` but the loader does not predict it (known: {:?})",
+                sc.name,
+                predicted.known
+            );
+        }
+    }
 }
 
 #[test]
@@ -57,6 +78,7 @@ fn every_bundled_scenario_runs_and_matches_its_snapshot() {
             Ok(t) => t,
             Err(e) => panic!("{e}"),
         };
+        every_recorded_name_is_predicted(sc, traj);
         let mut text = String::new();
         let _ = writeln!(text, "events:");
         for e in &traj.events {

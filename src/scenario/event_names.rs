@@ -2,7 +2,7 @@
 //! predictions (what a check's `at:` may name) and the runner's records.
 
 use super::EndCondition;
-use super::model::{GuidanceLaw, Phase};
+use super::model::{GuidanceLaw, InitialState, Phase};
 use crate::propulsion::ThrustProgram;
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -86,12 +86,13 @@ fn phase_event_names(
     known.insert(phase_end(&p.name));
     // The ground ends the flight in any phase, so `impact` happens at most once.
     known.insert(in_phase(&p.name, IMPACT));
-    if !p.guidance.is_vertical() {
-        known.insert(in_phase(&p.name, LOOPED));
-    }
-    if p.stage.is_some() {
-        known.insert(in_phase(&p.name, STAGING));
-        let owners = bare.entry(STAGING.to_string()).or_default();
+    let notices = [
+        (!p.guidance.is_vertical()).then_some(LOOPED),
+        p.stage.is_some().then_some(STAGING),
+    ];
+    for name in notices.into_iter().flatten() {
+        known.insert(in_phase(&p.name, name));
+        let owners = bare.entry(name.to_string()).or_default();
         owners.push(format!("phase {}", p.name));
     }
     let ends = p
@@ -182,4 +183,27 @@ pub fn possible_event_names(phases: &[Phase], program: Option<&ThrustProgram>) -
         ambiguous,
         complete: program.is_some(),
     }
+}
+
+/// The event names a check's `at:` may use in a scenario: [`possible_event_names`], and
+/// `liftoff` (bare and in the first phase) when the flight starts on the pad. The loader
+/// checks every `at:` against it; `tests/scenarios.rs` checks every name and alias a bundled
+/// scenario's run records against it.
+pub fn predicted_event_names(
+    phases: &[Phase],
+    program: Option<&ThrustProgram>,
+    initial: &InitialState,
+) -> EventNames {
+    let mut names = possible_event_names(phases, program);
+    if let Some(first) = phases.first().filter(|p| starts_on_pad(initial, p)) {
+        names.known.insert(LIFTOFF.to_string());
+        names.known.insert(in_phase(&first.name, LIFTOFF));
+    }
+    names
+}
+
+/// Whether the flight starts on the pad (at rest on the surface, flown vertically): it then
+/// holds there until its thrust exceeds its weight, and records `liftoff`.
+pub fn starts_on_pad(initial: &InitialState, first: &Phase) -> bool {
+    initial.velocity_m_s == 0.0 && initial.altitude_m <= 0.0 && first.guidance.is_vertical()
 }

@@ -14,9 +14,8 @@ mod staging;
 mod vehicle;
 
 use super::diagnostic::{Collector, Diagnostic, InputError};
-use super::event_names::EventNames;
-use super::event_names::possible_event_names;
-use super::model::{InitialState, Phase, Scenario, Vehicle};
+use super::event_names::predicted_event_names;
+use super::model::{Scenario, Vehicle};
 use super::raw::{self, IncludeOr};
 use super::yaml;
 use crate::propulsion::ThrustProgram;
@@ -287,22 +286,6 @@ fn scenario_name(c: &mut Collector, written: Option<Spanned<String>>, file: &Pat
     name
 }
 
-/// The event names a check's `at:` may use: the phases' and program's, and `liftoff` when
-/// the flight starts on the pad.
-fn check_event_names(
-    phases: &[Phase],
-    program: Option<&ThrustProgram>,
-    initial: &InitialState,
-) -> EventNames {
-    let mut names = possible_event_names(phases, program);
-    if let Some(first) = phases.first().filter(|p| starts_on_pad(initial, p)) {
-        use super::event_names::{LIFTOFF, in_phase};
-        names.known.insert(LIFTOFF.to_string());
-        names.known.insert(in_phase(&first.name, LIFTOFF));
-    }
-    names
-}
-
 /// The CSV's output interval, s, if the scenario sets one.
 fn output_interval(c: &mut Collector, output: Option<&Spanned<raw::OutputFile>>) -> Option<f64> {
     output.map(|o| {
@@ -342,7 +325,7 @@ fn build(
     };
     let phases = build_phases(&mut c, raw.phases, context);
     let name = scenario_name(&mut c, raw.name, file);
-    let event_names = check_event_names(&phases, program.as_ref(), &initial);
+    let event_names = predicted_event_names(&phases, program.as_ref(), &initial);
     let scope = AuditScope {
         vehicle: vehicle.as_ref(),
         program: program.as_ref(),
@@ -374,12 +357,6 @@ fn build(
             diagnostics: errors,
         }),
     }
-}
-
-/// Whether the flight starts on the pad (at rest on the surface, flown vertically): it then
-/// holds there until its thrust exceeds its weight, and records `liftoff`.
-fn starts_on_pad(initial: &InitialState, first: &Phase) -> bool {
-    initial.velocity_m_s == 0.0 && initial.altitude_m <= 0.0 && first.guidance.is_vertical()
 }
 
 /// A number to check, with the text to show it by (a quantity in the unit it was written in).
