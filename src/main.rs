@@ -280,10 +280,18 @@ fn run(
     let mut out = Printer::new(std::io::stdout().lock());
     let mut tally = Tally::default();
     let mut run_failed = false;
-    let outcomes = suite::run_all(scenarios, settings.jobs);
+    let outcomes = suite::run_files(scenarios, &files, settings.jobs);
     for outcome in &outcomes {
         let sc = &outcome.scenario;
         let name = text::escape_controls(&sc.name);
+        if outcome.reference {
+            // Flown as the base of a `relative_to` check only: its failure is the reason of
+            // that check's verdict; it has no report folder and its own checks are not run.
+            if let Err(e) = &outcome.run {
+                say!("error: {}", text::message(&e.to_string()));
+            }
+            continue;
+        }
         match &outcome.run {
             Ok(traj) => {
                 for w in &traj.warnings {
@@ -667,7 +675,15 @@ fn write_figures_and_pdf(
         studies,
         study_notes,
     };
-    report::write_pdf_report(&reports.join("report.pdf"), &info, outcomes, &drawn.charts)?;
+    // The PDF's tables list the scenarios run; the `relative_to` bases flown for them
+    // (`suite::load_all` puts them last) drew their figures only.
+    let run = outcomes.iter().take_while(|o| !o.reference).count();
+    report::write_pdf_report(
+        &reports.join("report.pdf"),
+        &info,
+        &outcomes[..run],
+        &drawn.charts,
+    )?;
     Ok(drawn.notes)
 }
 

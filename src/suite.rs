@@ -113,12 +113,19 @@ pub fn scenario_files(paths: &[PathBuf], follow_links_out: bool) -> Result<Vec<P
 /// Whether the run can mean something: every report folder has one scenario, and some check
 /// is there to pass or fail (else a run pointed at the wrong folder would end green). `Ok`
 /// holds a warning for each scenario without checks among others.
+/// Scenarios loaded only as the bases of `relative_to` checks (not among `files`) are left
+/// out: they write no report folder and their checks are not run.
 pub fn judgeable(scenarios: &[Scenario], files: &[PathBuf]) -> Result<Vec<String>, String> {
-    let duplicates = duplicate_report_names(scenarios);
+    let named: BTreeSet<PathBuf> = files.iter().map(|f| key(f)).collect();
+    let scenarios: Vec<&Scenario> = scenarios
+        .iter()
+        .filter(|s| named.contains(&key(&s.file)))
+        .collect();
+    let duplicates = duplicate_report_names(&scenarios);
     if !duplicates.is_empty() {
         return Err(duplicates.join("\nerror: "));
     }
-    let judges_nothing = |sc: &Scenario| sc.checks.is_empty() && sc.records.is_empty();
+    let judges_nothing = |sc: &&Scenario| sc.checks.is_empty() && sc.records.is_empty();
     if scenarios.iter().all(judges_nothing) {
         let shown: Vec<String> = files
             .iter()
@@ -152,7 +159,7 @@ pub fn judgeable(scenarios: &[Scenario], files: &[PathBuf]) -> Result<Vec<String
 
 /// Scenarios that would write the same report folder (`reports/<name>/`): one message per
 /// name, naming every file.
-pub fn duplicate_report_names(scenarios: &[Scenario]) -> Vec<String> {
+pub fn duplicate_report_names(scenarios: &[&Scenario]) -> Vec<String> {
     let mut by_name: BTreeMap<&str, Vec<&Path>> = BTreeMap::new();
     for sc in scenarios {
         by_name.entry(&sc.name).or_default().push(&sc.file);
@@ -175,14 +182,20 @@ pub fn duplicate_report_names(scenarios: &[Scenario]) -> Vec<String> {
 pub struct Outcome {
     pub scenario: Scenario,
     pub run: RunResult,
+    /// The scenario's own checks, evaluated; none for a [`Outcome::reference`] run.
     pub checks: Vec<CheckResult>,
+    /// Whether the scenario was flown only as the base of another file's `relative_to`
+    /// check: it was not among the files run, so its own checks are neither evaluated nor
+    /// reported, and it writes no report folder.
+    pub reference: bool,
 }
 
 fn key(path: &Path) -> PathBuf {
     path.canonicalize().unwrap_or_else(|_| path.to_path_buf())
 }
 
-/// Load every file; scenarios named by `relative_to` checks are loaded too.
+/// Load every file; scenarios named by `relative_to` checks are loaded too, after the files
+/// (so the scenarios of `files` come first, in order, without repeats).
 pub fn load_all(
     files: &[PathBuf],
     options: &scenario::LoadOptions,
@@ -269,6 +282,20 @@ pub fn simulate_all(scenarios: &[Scenario], jobs: usize) -> Vec<RunResult> {
 
 /// Simulate every scenario on up to `jobs` threads and evaluate its checks.
 pub fn run_all(scenarios: Vec<Scenario>, jobs: usize) -> Vec<Outcome> {
+    let files: Vec<PathBuf> = scenarios.iter().map(|s| s.file.clone()).collect();
+    run_files(scenarios, &files, jobs)
+}
+
+/// [`run_all`] for a run of `files`: the scenarios loaded only because a `relative_to`
+/// check of one of `files` names them are flown (their trajectories are the checks' bases),
+/// but their own checks are not evaluated; their outcomes are marked
+/// [`Outcome::reference`].
+pub fn run_files(scenarios: Vec<Scenario>, files: &[PathBuf], jobs: usize) -> Vec<Outcome> {
+    let named: BTreeSet<PathBuf> = files.iter().map(|f| key(f)).collect();
+    let reference: Vec<bool> = scenarios
+        .iter()
+        .map(|s| !named.contains(&key(&s.file)))
+        .collect();
     let runs = simulate_all(&scenarios, jobs);
     let index: BTreeMap<PathBuf, usize> = scenarios
         .iter()
@@ -278,7 +305,9 @@ pub fn run_all(scenarios: Vec<Scenario>, jobs: usize) -> Vec<Outcome> {
     let checks: Vec<Vec<CheckResult>> = scenarios
         .iter()
         .zip(&runs)
-        .map(|(sc, run)| match run {
+        .zip(&reference)
+        .map(|((sc, run), &reference)| match run {
+            _ if reference => Vec::new(),
             Ok(traj) => sc
                 .checks
                 .iter()
@@ -311,10 +340,12 @@ pub fn run_all(scenarios: Vec<Scenario>, jobs: usize) -> Vec<Outcome> {
         .into_iter()
         .zip(runs)
         .zip(checks)
-        .map(|((scenario, run), checks)| Outcome {
+        .zip(reference)
+        .map(|(((scenario, run), checks), reference)| Outcome {
             scenario,
             run,
             checks,
+            reference,
         })
         .collect()
 }

@@ -440,3 +440,38 @@ fn inspect_takes_negative_values_without_an_equals_sign() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("-4"), "{stdout}");
 }
+
+/// A `relative_to` check flies the scenario it names, but reports and counts only the checks
+/// of the file run: the base's own check is not run a second time (or at all, when the base
+/// is not among the files), and the base writes no report folder.
+#[test]
+fn relative_to_flies_the_base_without_running_its_checks() {
+    let dir = temp_dir("relative");
+    let reports = dir.join("reports");
+    let run = |files: &[&str]| {
+        let mut args = vec!["run"];
+        args.extend_from_slice(files);
+        args.extend(["--reports", reports.to_str().unwrap_or_default()]);
+        let out = wingrange(&args);
+        let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+        assert_eq!(out.status.code(), Some(0), "{stdout}");
+        stdout
+    };
+    let alone = run(&["tests/cases/relative-whatif.yaml"]);
+    assert!(
+        alone.contains("pass       relative-whatif / apogee-gain"),
+        "{alone}"
+    );
+    assert!(!alone.contains("base-apogee"), "{alone}");
+    assert_eq!(closing_counts(&alone), (1, 0), "{alone}");
+    assert!(reports.join("relative-whatif/summary.json").is_file());
+    assert!(!reports.join("relative-base").exists());
+    // Both named: each check once.
+    let both = run(&[
+        "tests/cases/relative-whatif.yaml",
+        "tests/cases/relative-base.yaml",
+    ]);
+    assert_eq!(both.matches("base-apogee").count(), 1, "{both}");
+    assert_eq!(closing_counts(&both), (2, 0), "{both}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
