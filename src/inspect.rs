@@ -187,6 +187,80 @@ pub fn build_up(aero: &Aerodynamics) -> Result<&BuildUp, String> {
     }
 }
 
+/// The line that states the reference area the coefficients of `aero` are on: d^2 for the
+/// build-up (the thesis's, Section VII), the declared `reference_area` for tables.
+pub fn reference_area_note(aero: &Aerodynamics) -> String {
+    let area = significant(aero.reference_area_m2, 6);
+    match &aero.model {
+        AeroModel::BuildUp(_) => format!("coefficients on the reference area d^2 = {area} m^2"),
+        AeroModel::Tables { .. } => format!(
+            "coefficients on the reference area {area} m^2 (the vehicle's `reference_area`)"
+        ),
+    }
+}
+
+/// C_D against Mach at wing incidence `alpha_rad`: every drag component for the build-up
+/// ([`drag`]), the interpolated C_D for tables ([`table_drag`]).
+pub fn drag_of(aero: &Aerodynamics, machs: &[f64], alpha_rad: f64) -> Series {
+    match &aero.model {
+        AeroModel::BuildUp(b) => drag(b, machs, alpha_rad),
+        AeroModel::Tables { .. } => table_drag(aero, machs, alpha_rad),
+    }
+}
+
+/// C_L and L/D against Mach for each incidence in `alphas_deg`, from either model.
+pub fn lift_of(aero: &Aerodynamics, machs: &[f64], alphas_deg: &[f64]) -> Series {
+    match &aero.model {
+        AeroModel::BuildUp(b) => lift(b, machs, alphas_deg),
+        AeroModel::Tables { .. } => table_lift(aero, machs, alphas_deg),
+    }
+}
+
+/// A table vehicle's C_D (interpolated as in flight, ends held) against Mach at `alpha_rad`.
+pub fn table_drag(aero: &Aerodynamics, machs: &[f64], alpha_rad: f64) -> Series {
+    let mut s = Series::new(&["mach", "cd"]);
+    for &m in machs {
+        let (cd, _) = aero.coefficients(&sea_level_condition(m, alpha_rad));
+        s.rows.push(vec![m, cd]);
+    }
+    s
+}
+
+/// A table vehicle's C_L and L/D (interpolated as in flight) against Mach for each incidence.
+pub fn table_lift(aero: &Aerodynamics, machs: &[f64], alphas_deg: &[f64]) -> Series {
+    lift_series(machs, alphas_deg, &|m, alpha| {
+        aero.coefficients(&sea_level_condition(m, alpha))
+    })
+}
+
+/// Columns `cl_<a>deg`, `l_over_d_<a>deg` per incidence, rows per Mach number, from
+/// `coefficients` (Mach, incidence in rad) -> (C_D, C_L).
+fn lift_series(
+    machs: &[f64],
+    alphas_deg: &[f64],
+    coefficients: &dyn Fn(f64, f64) -> (f64, f64),
+) -> Series {
+    let mut columns = vec!["mach".to_string()];
+    for a in alphas_deg {
+        columns.push(format!("cl_{a}deg"));
+        columns.push(format!("l_over_d_{a}deg"));
+    }
+    let mut s = Series {
+        columns,
+        rows: vec![],
+    };
+    for &m in machs {
+        let mut row = vec![m];
+        for a in alphas_deg {
+            let (cd, cl) = coefficients(m, a.to_radians());
+            row.push(cl);
+            row.push(cl / cd);
+        }
+        s.rows.push(row);
+    }
+    s
+}
+
 /// Every drag component (on d^2) against Mach at wing incidence `alpha_rad`.
 pub fn drag(b: &BuildUp, machs: &[f64], alpha_rad: f64) -> Series {
     let mut s = Series::new(&[
@@ -223,26 +297,12 @@ pub fn drag(b: &BuildUp, machs: &[f64], alpha_rad: f64) -> Series {
 
 /// C_L and L/D against Mach for each incidence in `alphas_deg`.
 pub fn lift(b: &BuildUp, machs: &[f64], alphas_deg: &[f64]) -> Series {
-    let mut columns = vec!["mach".to_string()];
-    for a in alphas_deg {
-        columns.push(format!("cl_{a}deg"));
-        columns.push(format!("l_over_d_{a}deg"));
-    }
-    let mut s = Series {
-        columns,
-        rows: vec![],
-    };
-    for &m in machs {
-        let mut row = vec![m];
-        for a in alphas_deg {
-            let alpha = a.to_radians();
-            let cl = b.lift(m, alpha);
-            row.push(cl);
-            row.push(cl / b.drag(&sea_level_condition(m, alpha)).total());
-        }
-        s.rows.push(row);
-    }
-    s
+    lift_series(machs, alphas_deg, &|m, alpha| {
+        (
+            b.drag(&sea_level_condition(m, alpha)).total(),
+            b.lift(m, alpha),
+        )
+    })
 }
 
 /// alpha for maximum L/D (held at alpha_max) and that L/D, against Mach (Figs 16, 17).
@@ -301,8 +361,29 @@ pub fn fin_area_required(machs: &[f64], delta_sweep_rad: f64) -> Series {
 }
 
 /// The build-up written out as scenario-format tables (YAML): C_D on a Mach x incidence grid
-/// and C_L on the same grid, on d^2, for pasting into a vehicle file's `aerodynamics`.
-pub fn aerodynamics_tables_yaml(b: &BuildUp, machs: &[f64], alphas_deg: &[f64]) -> String {
+/// and C_L on the same grid, on d^2, for pasting into a vehicle file's `aerodynamics`. An
+/// error, not an `n/a` in the YAML, where a coefficient is undefined on the grid (Van Driest
+/// II skin friction at Mach 0).
+pub fn aerodynamics_tables_yaml(
+    b: &BuildUp,
+    machs: &[f64],
+    alphas_deg: &[f64],
+) -> Result<String, String> {
+    for &m in machs {
+        for a in alphas_deg {
+            let c = sea_level_condition(m, a.to_radians());
+            if !(b.drag(&c).total().is_finite() && b.lift(m, c.alpha_rad).is_finite()) {
+                return Err(format!(
+                    "the build-up's coefficients are undefined at Mach {m}, incidence {a} deg \
+                     (the Van Driest II skin friction needs Mach > 0): start --mach above it"
+                ));
+            }
+        }
+    }
+    Ok(tables_yaml(b, machs, alphas_deg))
+}
+
+fn tables_yaml(b: &BuildUp, machs: &[f64], alphas_deg: &[f64]) -> String {
     let d2 = b.geometry.body.diameter_m.powi(2);
     let list = |values: &[f64]| {
         values

@@ -631,17 +631,23 @@ fn inspect(args: &InspectArgs) -> Result<String, String> {
             let p = program.as_ref().ok_or("give --propulsion or --scenario")?;
             series::thrust(p, atmosphere, &altitudes()?)
         }
-        What::Drag => series::drag(&build_up()?, &machs()?, alphas[0].to_radians()),
-        What::Lift => series::lift(&build_up()?, &machs()?, &alphas),
+        What::Drag | What::Lift => {
+            let aero = &need_vehicle()?.aerodynamics;
+            let table = match args.what {
+                What::Drag => series::drag_of(aero, &machs()?, alphas[0].to_radians()),
+                _ => series::lift_of(aero, &machs()?, &alphas),
+            };
+            let note = series::reference_area_note(aero);
+            return Ok(match args.format {
+                Format::Csv => format!("# {note}\n{}", table.to_csv()),
+                Format::Table => format!("{note}\n{}", table.to_table(6)),
+            });
+        }
         What::MaxLd => series::max_lift_to_drag(&build_up()?, &machs()?),
         What::CenterOfPressure => series::center_of_pressure(&geometry()?, &machs()?),
         What::FinArea => series::fin_area_required(&machs()?, 60f64.to_radians()),
         What::Table => {
-            return Ok(series::aerodynamics_tables_yaml(
-                &build_up()?,
-                &machs()?,
-                &alphas,
-            ));
+            return series::aerodynamics_tables_yaml(&build_up()?, &machs()?, &alphas);
         }
     };
     Ok(match args.format {

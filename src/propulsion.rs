@@ -21,6 +21,21 @@ pub enum ThrustLaw {
     SpecificImpulse { isp_s: f64 },
 }
 
+/// Sea-level pressure of the nozzle law's sea-level form, Pa: the U.S. Standard Atmosphere
+/// 1976's P_0 at zero altitude (one standard atmosphere).
+pub const SEA_LEVEL_PRESSURE_PA: f64 = 101_325.0;
+
+/// The velocity thrust F_v of a nozzle whose thrust at sea level is `sea_level_thrust_n`:
+/// the nozzle law F = F_v + (P_e - P_0) A_e at P_0 = 101,325 Pa solved for F_v,
+/// F_v = F_sl - (P_e - 101,325 Pa) A_e. N, Pa, m^2.
+pub fn velocity_thrust_from_sea_level(
+    sea_level_thrust_n: f64,
+    exit_pressure_pa: f64,
+    exit_area_m2: f64,
+) -> f64 {
+    sea_level_thrust_n - (exit_pressure_pa - SEA_LEVEL_PRESSURE_PA) * exit_area_m2
+}
+
 impl ThrustLaw {
     /// Thrust, N, at burn rate `burn_rate_kg_s` and ambient pressure `ambient_pa`.
     pub fn thrust(&self, burn_rate_kg_s: f64, ambient_pa: f64) -> f64 {
@@ -104,6 +119,22 @@ mod tests {
         assert!((thrust_lbf - 52_122.84).abs() < 0.01, "{thrust_lbf}");
         // In vacuum the pressure thrust is P_e f_e.
         assert!((law.thrust(0.0, 0.0) / q::<Force>("1 lbf") - 62_410.0).abs() < 1e-6);
+    }
+
+    /// The sea-level form gives back the velocity thrust: Case I's 52,122.84 lbf at sea level
+    /// with P_e = 6.3 psi and A_e = 700 in^2 is F_v = 58,000 lbf.
+    #[test]
+    fn velocity_thrust_from_the_sea_level_thrust() {
+        let (pe, ae) = (q::<Pressure>("6.3 psi"), q::<Area>("700 in^2"));
+        let f_v = q::<Force>("58000 lbf");
+        let law = ThrustLaw::Nozzle {
+            velocity_thrust_n: f_v,
+            exit_pressure_pa: pe,
+            exit_area_m2: ae,
+        };
+        let f_sl = law.thrust(0.0, SEA_LEVEL_PRESSURE_PA);
+        let back = velocity_thrust_from_sea_level(f_sl, pe, ae);
+        assert!((back - f_v).abs() < 1e-9 * f_v, "{back} vs {f_v}");
     }
 
     #[test]

@@ -140,7 +140,8 @@ fn build_up_written_as_tables_reads_back() {
     let b = build_up(&v);
     let machs = [0.0, 0.5, 0.9, 1.1, 1.5, 2.0, 4.0, 8.0];
     let alphas = [-4.0, 0.0, 4.0, 8.0, 14.0];
-    let tables = inspect::aerodynamics_tables_yaml(b, &machs, &alphas);
+    let tables =
+        inspect::aerodynamics_tables_yaml(b, &machs, &alphas).unwrap_or_else(|e| panic!("{e}"));
     let yaml = format!(
         "vehicle:\n  name: A from tables\n  body: {{ length: 35 ft, diameter: 2.5 ft }}\n  mass: {{ structure: 4500 lb, propellant: 10500 lb }}\n{}\nphases:\n  - {{ name: up, guidance: vertical, until: [ apogee ] }}\n",
         tables

@@ -22,11 +22,14 @@ const NO_PLACE: &[&str] = &["empty-file", "step-budget-1000-phases"];
 /// Those below are refused by `scenario::guard`, which sees the checked model without places;
 /// they gain one when `build` applies the same rule at the field.
 const KNOWN_UNPLACED: &[&str] = &[
+    "ballistic-from-rest",
     "ballistic-launch-at-90-deg",
     "check-id-with-newline",
     "launch-mass-overflow",
     "max-steps-too-large",
     "phase-name-with-newline",
+    "propellant-without-propulsion-on-the-pad",
+    "vertical-guidance-on-a-tilted-launch",
     "zero-propellant-open-segment",
 ];
 
@@ -37,7 +40,8 @@ const KNOWN_ACCEPTED: &[&str] = &[];
 
 /// Files with several independent problems, and how many diagnostics each must report (the
 /// loader collects every semantic problem instead of stopping at the first).
-const DIAGNOSTIC_COUNTS: &[(&str, usize)] = &[("several-semantic-problems", 5)];
+const DIAGNOSTIC_COUNTS: &[(&str, usize)] =
+    &[("several-semantic-problems", 5), ("several-unit-errors", 4)];
 
 /// The corpus files, sorted, outside `includes/`.
 fn corpus() -> Vec<PathBuf> {

@@ -475,3 +475,95 @@ fn relative_to_flies_the_base_without_running_its_checks() {
     assert_eq!(closing_counts(&both), (2, 0), "{both}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `inspect drag` and `inspect lift` read a table vehicle's coefficients as the run does
+/// (interpolated, ends held), and say which reference area they are on; `inspect table`
+/// refuses a grid where the build-up is undefined instead of writing `n/a` into the YAML.
+#[test]
+fn inspect_reads_table_vehicles_and_never_writes_an_undefined_coefficient() {
+    let table_vehicle = "tests/bad-scenarios/includes/winged.yaml";
+    let drag = wingrange(&[
+        "inspect",
+        "drag",
+        "--vehicle",
+        table_vehicle,
+        "--mach",
+        "0:1.2:0.6",
+        "--alpha",
+        "7",
+    ]);
+    let stdout = String::from_utf8_lossy(&drag.stdout);
+    assert_eq!(
+        drag.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&drag.stderr)
+    );
+    let lines: Vec<&str> = stdout.lines().collect();
+    // 6.25 ft^2 = 0.580644 m^2; C_D at Mach 0.6 halfway between 0.22 and 1.02.
+    assert!(lines[0].contains("reference area 0.580644 m^2"), "{stdout}");
+    let row: Vec<&str> = lines[3].split_whitespace().collect();
+    assert_eq!(row, ["0.6", "0.62"], "{stdout}");
+    let lift = wingrange(&[
+        "inspect",
+        "lift",
+        "--vehicle",
+        table_vehicle,
+        "--mach",
+        "1",
+        "--alpha",
+        "7",
+        "--format",
+        "csv",
+    ]);
+    let stdout = String::from_utf8_lossy(&lift.stdout);
+    assert_eq!(lift.status.code(), Some(0), "{stdout}");
+    // C_L at Mach 1, 7 deg: halfway between 0.9 (Mach 0) and 0.6 (Mach 2); C_D at Mach 1 is
+    // 0.22 + (1.02 - 0.22) / 1.2 on the 1-D drag table.
+    let values: Vec<f64> = stdout
+        .lines()
+        .nth(2)
+        .unwrap_or_default()
+        .split(',')
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    let cd = 0.22 + (1.02 - 0.22) / 1.2;
+    assert_eq!(values.len(), 3, "{stdout}");
+    assert!((values[1] - 0.75).abs() < 1e-12 && (values[2] - 0.75 / cd).abs() < 1e-12);
+    let build_up = wingrange(&[
+        "inspect",
+        "drag",
+        "--vehicle",
+        "scenarios/vehicles/config-a.yaml",
+        "--mach",
+        "2",
+    ]);
+    let stdout = String::from_utf8_lossy(&build_up.stdout);
+    assert!(
+        stdout.starts_with("coefficients on the reference area d^2 = 0.580644 m^2"),
+        "{stdout}"
+    );
+    let table = wingrange(&[
+        "inspect",
+        "table",
+        "--vehicle",
+        "tests/cases/van-driest-vehicle.yaml",
+        "--mach",
+        "0:2:1",
+    ]);
+    let stderr = String::from_utf8_lossy(&table.stderr);
+    assert_ne!(table.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&table.stdout).is_empty());
+    assert!(stderr.contains("undefined at Mach 0"), "{stderr}");
+    let above = wingrange(&[
+        "inspect",
+        "table",
+        "--vehicle",
+        "tests/cases/van-driest-vehicle.yaml",
+        "--mach",
+        "0.5:2:0.5",
+    ]);
+    let yaml = String::from_utf8_lossy(&above.stdout);
+    assert_eq!(above.status.code(), Some(0), "{yaml}");
+    assert!(!yaml.contains("n/a") && yaml.contains("grid:"), "{yaml}");
+}

@@ -7,10 +7,11 @@
 
 use crate::numeric::bracket;
 
-/// A coefficient tabulated against Mach number, optionally also against incidence.
+/// A coefficient tabulated against Mach number, optionally also against incidence, or a
+/// constant ([`CoefficientTable::constant`]: no Mach numbers, one value, valid everywhere).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CoefficientTable {
-    /// Strictly increasing Mach numbers.
+    /// Strictly increasing Mach numbers; empty for a constant.
     pub mach: Vec<f64>,
     /// Strictly increasing wing incidences, rad; empty for a table in Mach only.
     pub alpha_rad: Vec<f64>,
@@ -20,8 +21,26 @@ pub struct CoefficientTable {
 }
 
 impl CoefficientTable {
+    /// The coefficient `value` at every Mach number and incidence (`drag: 0.15`).
+    pub fn constant(value: f64, source: String) -> Self {
+        CoefficientTable {
+            mach: vec![],
+            alpha_rad: vec![],
+            values: vec![value],
+            source,
+        }
+    }
+
+    /// Whether the table is a constant (no Mach numbers).
+    pub fn is_constant(&self) -> bool {
+        self.mach.is_empty()
+    }
+
     /// Interpolated value at (`mach`, `alpha_rad`); ends held constant.
     pub fn value(&self, mach: f64, alpha_rad: f64) -> f64 {
+        if self.is_constant() {
+            return self.values[0];
+        }
         let columns = self.alpha_rad.len().max(1);
         let at = |i: usize, j: usize| self.values[(i * columns + j).min(self.values.len() - 1)];
         let (i, wm) = bracket(&self.mach, mach);
@@ -75,6 +94,15 @@ mod tests {
         };
         assert!((t.value(3.0, 0.05) - 0.075).abs() < 1e-15);
         assert!((t.value(3.0, -0.05) + t.value(3.0, 0.05)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_constant_holds_everywhere_and_covers_every_condition() {
+        let t = CoefficientTable::constant(0.15, String::new());
+        for (mach, alpha) in [(0.0, 0.0), (0.9, 0.1), (25.0, -0.3)] {
+            assert_eq!(t.value(mach, alpha), 0.15);
+            assert!(t.covers(mach, alpha));
+        }
     }
 
     #[test]

@@ -26,10 +26,21 @@ pub fn check(sc: &Scenario) -> Result<(), InputError> {
         found.push(Diagnostic::new(&sc.file, None, path, message));
     };
     let v = &sc.vehicle;
-    if let Err(m) = units::finite_sum(
-        "the launch mass in kg (payload + structure + propellant)",
-        &[v.payload_kg, v.structure_kg, v.propellant_kg],
-    ) {
+    let masses = [
+        v.payload_kg,
+        v.structure_kg,
+        v.propellant_kg,
+        v.residual_propellant_kg,
+    ];
+    let sum = if v.residual_propellant_kg == 0.0 {
+        ("payload + structure + propellant", &masses[..3])
+    } else {
+        (
+            "payload + structure + propellant + residual propellant",
+            &masses[..],
+        )
+    };
+    if let Err(m) = units::finite_sum(&format!("the launch mass in kg ({})", sum.0), sum.1) {
         error("vehicle.mass", m);
     }
     for (what, name, path) in names(sc) {
@@ -51,7 +62,12 @@ pub fn check(sc: &Scenario) -> Result<(), InputError> {
             );
         }
     }
-    if let Some((k, phase)) = ballistic_from_the_vertical(sc) {
+    let at_launch = refused_at_launch(sc);
+    let from_rest = at_launch.is_some();
+    if let Some((path, message)) = at_launch {
+        error(path, message);
+    }
+    if let Some((k, phase)) = ballistic_from_the_vertical(sc).filter(|_| !from_rest) {
         error(
             &format!("phases[{k}].guidance"),
             format!(
@@ -89,6 +105,62 @@ pub fn check(sc: &Scenario) -> Result<(), InputError> {
     } else {
         Err(InputError { diagnostics: found })
     }
+}
+
+/// What the run would refuse at t = 0, entering the first phase from the launch state (the
+/// rules of the phase entry in `sim`, applied here so that `wingrange check` finds them): a
+/// law that needs a flight path started from rest, vertical guidance on a tilted path, or a
+/// vehicle at rest on the pad with no thrust program to lift it.
+fn refused_at_launch(sc: &Scenario) -> Option<(&'static str, String)> {
+    let first = sc.phases.first()?;
+    let init = &sc.initial;
+    let name = text::escape_controls(&first.name);
+    let theta_deg = units::significant(init.flight_path_angle_rad.to_degrees(), 6);
+    if first.guidance.is_vertical() {
+        if init.velocity_m_s != 0.0 && init.flight_path_angle_rad.cos().abs() > 1e-9 {
+            return Some((
+                "phases[0].guidance",
+                format!(
+                    "phase '{name}' flies vertical guidance, but the launch flight path angle \
+                     is {theta_deg} deg (initial.flight_path_angle): vertical guidance flies \
+                     straight up or down; launch at 90 deg, or steer the first phase with a law \
+                     that follows the path (e.g. `ballistic`)"
+                ),
+            ));
+        }
+        let on_pad = init.velocity_m_s == 0.0 && init.altitude_m <= 0.0;
+        if on_pad && sc.program.segments.is_empty() {
+            let propellant = if sc.vehicle.propellant_kg > 0.0 {
+                format!(
+                    " (its {} kg of propellant is never burnt)",
+                    units::significant(sc.vehicle.propellant_kg, 6)
+                )
+            } else {
+                String::new()
+            };
+            return Some((
+                "propulsion",
+                format!(
+                    "the vehicle starts at rest on the pad and the scenario has no thrust \
+                     program{propellant}: it never lifts off; add `propulsion:`, or start it \
+                     with a speed or an altitude (`initial:`)"
+                ),
+            ));
+        }
+        return None;
+    }
+    (init.velocity_m_s.abs() <= 1e-9).then(|| {
+        (
+            "phases[0].guidance",
+            format!(
+                "phase '{name}' flies {} guidance from rest (the initial velocity is 0 m/s): the \
+                     flight path is undefined at zero speed; give `initial: {{ velocity: ... }}`, \
+                     or fly the first phase with `guidance: vertical` (it holds on the pad until \
+                     the thrust exceeds the weight)",
+                first.guidance.name()
+            ),
+        )
+    })
 }
 
 /// The first ballistic phase of `sc` if it would start exactly on the vertical: the launch is

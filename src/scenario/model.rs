@@ -36,11 +36,15 @@ pub struct Scenario {
 pub struct Vehicle {
     pub name: String,
     pub source: String,
-    /// Gross (launch) mass: payload + structure + propellant, kg.
+    /// Gross (launch) mass: payload + structure + propellant + residual propellant, kg.
     pub launch_mass_kg: f64,
     pub payload_kg: f64,
     pub structure_kg: f64,
+    /// The propellant the thrust program burns, kg.
     pub propellant_kg: f64,
+    /// Propellant carried and never burnt (trapped in tanks and lines), kg: part of the
+    /// mass after burnout.
+    pub residual_propellant_kg: f64,
     pub diameter_m: f64,
     /// Largest wing incidence allowed, rad (Table I), when the vehicle has a wing.
     pub wing_alpha_max_rad: Option<f64>,

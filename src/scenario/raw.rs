@@ -263,9 +263,13 @@ pub struct MassFile {
     /// Structure (empty) mass.
     #[schemars(with = "Quantity<Mass>")]
     pub structure: Spanned<Quantity<Mass>>,
-    /// Propellant mass at launch.
+    /// Propellant mass at launch that the thrust program burns.
     #[schemars(with = "Quantity<Mass>")]
     pub propellant: Spanned<Quantity<Mass>>,
+    /// Propellant carried but never burnt (trapped in tanks and lines); default 0. It is part
+    /// of the launch mass and of the mass after burnout.
+    #[schemars(with = "Option<Quantity<Mass>>")]
+    pub residual_propellant: Option<Spanned<Quantity<Mass>>>,
 }
 
 /// The vehicle's aerodynamics: declared tables on a stated reference area, or the thesis's
@@ -280,8 +284,10 @@ pub struct AeroFile {
     /// Compute C_D and C_L by the thesis's Section IV-V build-up from the geometry.
     #[schemars(with = "Option<BuildUpFile>")]
     pub build_up: Option<Spanned<BuildUpFile>>,
-    /// Drag coefficient table; absent means no drag.
-    pub drag: Option<TableFile>,
+    /// Drag coefficient: a plain number (a constant, `drag: 0.15`) or a table; absent means
+    /// no drag.
+    #[schemars(with = "Option<DragFile>")]
+    pub drag: Option<Spanned<DragFile>>,
     /// Lift coefficient table (Mach x wing incidence); absent means no lift.
     pub lift: Option<TableFile>,
 }
@@ -347,6 +353,58 @@ pub enum InducedChoice {
     ThesisPrinted,
 }
 
+/// A drag coefficient: a constant written as a plain number (`drag: 0.15`, at every Mach
+/// number and incidence), or a table.
+#[derive(Debug)]
+pub enum DragFile {
+    Constant(f64),
+    Table(TableFile),
+}
+
+impl<'de> Deserialize<'de> for DragFile {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct DragVisitor;
+        impl<'de> Visitor<'de> for DragVisitor {
+            type Value = DragFile;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(
+                    "a constant drag coefficient (a plain number, e.g. 0.15) or a table (a map \
+                     with `mach` and `values`, or `mach`, `alpha` and `grid`)",
+                )
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Self::Value, E> {
+                Ok(DragFile::Constant(v))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Self::Value, E> {
+                Ok(DragFile::Constant(v as f64))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Self::Value, E> {
+                Ok(DragFile::Constant(v as f64))
+            }
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<Self::Value, A::Error> {
+                TableFile::deserialize(de::value::MapAccessDeserializer::new(map))
+                    .map(DragFile::Table)
+            }
+        }
+        deserializer.deserialize_any(DragVisitor)
+    }
+}
+
+impl JsonSchema for DragFile {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "DragFile".into()
+    }
+    fn json_schema(generator: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        let table = generator.subschema_for::<TableFile>();
+        schemars::json_schema!({
+            "anyOf": [
+                {"type": "number", "description": "a constant drag coefficient, at every Mach number and incidence"},
+                table
+            ]
+        })
+    }
+}
+
 /// A coefficient tabulated against Mach number (`values`), or against Mach number and wing
 /// incidence (`alpha` with a `grid` of one row per Mach number).
 #[derive(Debug, Deserialize, JsonSchema)]
@@ -405,9 +463,11 @@ pub struct SegmentFile {
 #[derive(Debug, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum ThrustLawFile {
-    /// F = F_v + (P_e - P_0) f_e (thesis Section VI).
+    /// F = F_v + (P_e - P_0) f_e (thesis Section VI). Give the velocity thrust F_v, or the
+    /// sea-level thrust F_sl, from which F_v = F_sl - (P_e - 101325 Pa) f_e.
     Nozzle {
-        velocity_thrust: Quantity<Force>,
+        velocity_thrust: Option<Quantity<Force>>,
+        sea_level_thrust: Option<Quantity<Force>>,
         exit_pressure: Quantity<Pressure>,
         exit_area: Quantity<Area>,
     },

@@ -32,42 +32,8 @@ pub(super) fn build_program(
             Some(s.burn_rate.referenced),
             &format!("{path}.burn_rate"),
         );
-        let propellant = match (&s.duration, &s.propellant) {
-            (Some(d), None) => {
-                positive(
-                    &mut c,
-                    &d.value,
-                    Some(d.referenced),
-                    &format!("{path}.duration"),
-                );
-                d.value.si * rate
-            }
-            (None, Some(m)) => {
-                positive(
-                    &mut c,
-                    &m.value,
-                    Some(m.referenced),
-                    &format!("{path}.propellant"),
-                );
-                m.value.si
-            }
-            (None, None) if k + 1 == count => match vehicle_propellant_kg {
-                Some(total) => total - burnt,
-                None => 0.0,
-            },
-            (None, None) => {
-                c.error(Some(s.burn_rate.referenced), &path, "give `duration` or `propellant` (only the last segment may omit both and burn what is left)");
-                0.0
-            }
-            (Some(d), Some(_)) => {
-                c.error(
-                    Some(d.referenced),
-                    &path,
-                    "give `duration` or `propellant`, not both",
-                );
-                0.0
-            }
-        };
+        let left = vehicle_propellant_kg.map(|total| total - burnt);
+        let propellant = segment_propellant(&mut c, &s, &path, k + 1 == count, left);
         burnt += propellant;
         if let Some(total) = vehicle_propellant_kg
             && burnt > total * (1.0 + 1e-12)
@@ -100,8 +66,57 @@ pub(super) fn build_program(
             ),
         );
     }
+    unique_names(&mut c, &segments, &name_places);
+    let program = ThrustProgram {
+        name: p.name.unwrap_or_default(),
+        segments,
+    };
+    c.finish(program)
+}
+
+/// The propellant segment `s` burns: its `duration` x burn rate, its `propellant`, or, for the
+/// `last` segment giving neither, what is `left` of the vehicle's (0 when unknown).
+fn segment_propellant(
+    c: &mut Collector,
+    s: &raw::SegmentFile,
+    path: &str,
+    last: bool,
+    left: Option<f64>,
+) -> f64 {
+    match (&s.duration, &s.propellant) {
+        (Some(d), None) => {
+            positive(c, &d.value, Some(d.referenced), &format!("{path}.duration"));
+            d.value.si * s.burn_rate.value.si
+        }
+        (None, Some(m)) => {
+            positive(
+                c,
+                &m.value,
+                Some(m.referenced),
+                &format!("{path}.propellant"),
+            );
+            m.value.si
+        }
+        (None, None) if last => left.unwrap_or(0.0),
+        (None, None) => {
+            c.error(Some(s.burn_rate.referenced), path, "give `duration` or `propellant` (only the last segment may omit both and burn what is left)");
+            0.0
+        }
+        (Some(d), Some(_)) => {
+            c.error(
+                Some(d.referenced),
+                path,
+                "give `duration` or `propellant`, not both",
+            );
+            0.0
+        }
+    }
+}
+
+/// A segment name used twice is an error at its second use.
+fn unique_names(c: &mut Collector, segments: &[Segment], places: &[Location]) {
     let mut names = BTreeSet::new();
-    for (k, (seg, at)) in segments.iter().zip(&name_places).enumerate() {
+    for (k, (seg, at)) in segments.iter().zip(places).enumerate() {
         if !names.insert(seg.name.as_str()) {
             c.error(
                 Some(*at),
@@ -110,11 +125,6 @@ pub(super) fn build_program(
             );
         }
     }
-    let program = ThrustProgram {
-        name: p.name.unwrap_or_default(),
-        segments,
-    };
-    c.finish(program)
 }
 
 /// The error of a segment that burns past the vehicle's propellant: at its `duration` or
@@ -164,26 +174,34 @@ fn build_law(c: &mut Collector, law: &raw::ThrustLawFile, path: &str, at: Locati
     match law {
         raw::ThrustLawFile::Nozzle {
             velocity_thrust,
+            sea_level_thrust,
             exit_pressure,
             exit_area,
         } => {
-            positive(
-                c,
-                velocity_thrust,
-                at,
-                &format!("{path}.nozzle.velocity_thrust"),
-            );
-            non_negative(
-                c,
-                exit_pressure,
-                at,
-                &format!("{path}.nozzle.exit_pressure"),
-            );
-            non_negative(c, exit_area, at, &format!("{path}.nozzle.exit_area"));
+            let path = format!("{path}.nozzle");
+            non_negative(c, exit_pressure, at, &format!("{path}.exit_pressure"));
+            non_negative(c, exit_area, at, &format!("{path}.exit_area"));
+            let (pe, ae) = (exit_pressure.si, exit_area.si);
+            let velocity_thrust_n = match (velocity_thrust, sea_level_thrust) {
+                (Some(f_v), None) => {
+                    positive(c, f_v, at, &format!("{path}.velocity_thrust"));
+                    f_v.si
+                }
+                (None, Some(f_sl)) => sea_level_form(c, f_sl, (pe, ae), at, &path),
+                (Some(_), Some(_)) | (None, None) => {
+                    c.error(
+                        at,
+                        &path,
+                        "give `velocity_thrust` (F_v) or `sea_level_thrust` (F_sl, from which \
+                         F_v = F_sl - (P_e - 101325 Pa) A_e), exactly one",
+                    );
+                    0.0
+                }
+            };
             ThrustLaw::Nozzle {
-                velocity_thrust_n: velocity_thrust.si,
-                exit_pressure_pa: exit_pressure.si,
-                exit_area_m2: exit_area.si,
+                velocity_thrust_n,
+                exit_pressure_pa: pe,
+                exit_area_m2: ae,
             }
         }
         raw::ThrustLawFile::Constant(f) => {
@@ -201,4 +219,31 @@ fn build_law(c: &mut Collector, law: &raw::ThrustLawFile, path: &str, at: Locati
             ThrustLaw::SpecificImpulse { isp_s: isp.si }
         }
     }
+}
+
+/// F_v of a nozzle given by its sea-level thrust `f_sl` and its exit pressure and area
+/// (`pe_ae`): F_v = F_sl - (P_e - 101,325 Pa) A_e, which must be positive.
+fn sea_level_form(
+    c: &mut Collector,
+    f_sl: &crate::units::Quantity<crate::units::Force>,
+    (pe, ae): (f64, f64),
+    at: Option<Location>,
+    path: &str,
+) -> f64 {
+    use crate::propulsion::velocity_thrust_from_sea_level;
+    use crate::units::significant;
+    positive(c, f_sl, at, &format!("{path}.sea_level_thrust"));
+    let f_v = velocity_thrust_from_sea_level(f_sl.si, pe, ae);
+    if f_sl.si > 0.0 && f_v <= 0.0 {
+        c.error(
+            at,
+            &format!("{path}.sea_level_thrust"),
+            format!(
+                "gives a velocity thrust F_v = F_sl - (P_e - 101325 Pa) A_e = {} N, not \
+                 positive: check the exit pressure and area",
+                significant(f_v, 6)
+            ),
+        );
+    }
+    f_v
 }
