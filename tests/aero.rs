@@ -143,7 +143,7 @@ fn build_up_written_as_tables_reads_back() {
     let tables =
         inspect::aerodynamics_tables_yaml(b, &machs, &alphas).unwrap_or_else(|e| panic!("{e}"));
     let yaml = format!(
-        "vehicle:\n  name: A from tables\n  body: {{ length: 35 ft, diameter: 2.5 ft }}\n  mass: {{ structure: 4500 lb, propellant: 10500 lb }}\n{}\nphases:\n  - {{ name: up, guidance: vertical, until: [ apogee ] }}\n",
+        "vehicle:\n  name: A from tables\n  body: {{ length: 35 ft, diameter: 2.5 ft }}\n  mass: {{ structure: 4500 lb, propellant: 10500 lb }}\n{}\ninitial: {{ altitude: 1 km }}\nphases:\n  - {{ name: up, guidance: vertical, until: [ apogee ] }}\n",
         tables
             .lines()
             .filter(|l| !l.starts_with('#'))

@@ -98,23 +98,25 @@ fn a_phase_reaching_its_time_limit_is_an_error_unless_declared() {
 
 #[test]
 fn a_flight_path_needs_a_speed() {
-    let phases = "  - { name: up, guidance: ballistic, until: [ apogee ] }\n\
-                  initial: { flight_path_angle: 80 deg }\n";
-    expect_error(
-        scenario_run(&rocket("30000 N", "{}", phases)),
-        "up",
-        "nonzero speed",
-    );
-    // Launched on the vertical (the default 90 deg), a ballistic phase is refused at load: its
-    // angle is undefined where the speed passes through zero.
-    let vertical = "  - { name: up, guidance: ballistic, until: [ apogee ] }\n";
-    let refused = load_str(
-        Path::new("tests/fault.yaml"),
-        &rocket("30000 N", "{}", vertical),
-    );
-    let message = refused
+    let refusal = |phases: &str| {
+        load_str(
+            Path::new("tests/fault.yaml"),
+            &rocket("30000 N", "{}", phases),
+        )
         .map(|_| String::new())
-        .unwrap_or_else(|e| e.to_string());
+        .unwrap_or_else(|e| e.to_string())
+    };
+    // From rest, a ballistic first phase is refused at load (what the run would refuse at
+    // t = 0: the flight path is undefined at zero speed), so `check` finds it.
+    let from_rest = "  - { name: up, guidance: ballistic, until: [ apogee ] }\n\
+                     initial: { flight_path_angle: 80 deg }\n";
+    let message = refusal(from_rest);
+    assert!(message.contains("from rest"), "{message}");
+    // Launched on the vertical (the default 90 deg) with a speed, a ballistic phase is refused
+    // at load too: its angle is undefined where the speed passes through zero.
+    let vertical = "  - { name: up, guidance: ballistic, until: [ apogee ] }\n\
+                    initial: { velocity: 100 m/s }\n";
+    let message = refusal(vertical);
     assert!(message.contains("starts on the vertical"), "{message}");
 }
 

@@ -129,8 +129,9 @@ fn an_immediate_liftoff_is_a_name_of_launch() {
     assert!((burnout.state.velocity_m_s - expected).abs() < 1e-7);
 }
 
-/// No engine at all, at rest on the ground: the run says the vehicle never lifts off instead
-/// of sinking through the pad.
+/// No engine at all, at rest on the ground: the loader (so `wingrange check` too) says the
+/// vehicle never lifts off, instead of the run failing at t = 0 or the vehicle sinking
+/// through the pad.
 #[test]
 fn no_thrust_program_on_the_pad_is_an_error() {
     let yaml = "vehicle:
@@ -142,9 +143,12 @@ atmosphere: vacuum
 phases:
   - { name: boost, guidance: vertical, until: [ impact ] }
 ";
-    let e = match run(yaml) {
-        Ok(t) => panic!("expected a failure, got {:?}", t.events),
-        Err(e) => e,
+    let e = match load_str(Path::new("tests/inline.yaml"), yaml) {
+        Ok(_) => panic!("a vehicle with no thrust program on the pad was accepted"),
+        Err(e) => e.to_string(),
     };
-    assert!(e.to_string().contains("no thrust program"), "{e}");
+    assert!(
+        e.contains("no thrust") && e.contains("never lifts off"),
+        "{e}"
+    );
 }

@@ -103,9 +103,13 @@ fn a_sweep_is_byte_identical_on_one_and_two_threads_and_failed_members_are_rows(
     let r = value(&rows, 7, "range@impact [m]");
     let exact = 1e6 * 60f64.to_radians().sin() / 9.80665;
     assert!((r / exact - 1.0).abs() < 1e-9, "{r} vs {exact}");
-    // A shot at 0 m/s cannot be ballistic: failed rows with their reason, the study goes on.
+    // A shot at 0 m/s cannot be ballistic (refused at load, as `check` refuses it): rows with
+    // their reason, the study goes on.
     let status = column(&rows, "status");
-    let failed: Vec<&Vec<String>> = rows[1..].iter().filter(|r| r[status] == "failed").collect();
+    let failed: Vec<&Vec<String>> = rows[1..]
+        .iter()
+        .filter(|r| r[status] == "refused")
+        .collect();
     assert_eq!(failed.len(), 5);
     assert!(
         failed
@@ -114,7 +118,7 @@ fn a_sweep_is_byte_identical_on_one_and_two_threads_and_failed_members_are_rows(
     );
     let summary =
         std::fs::read_to_string(a.join("vacuum-ballistic-sweep/summary.json")).expect("summary");
-    assert!(summary.contains("\"failed\": 5"), "{summary}");
+    assert!(summary.contains("\"refused\": 5"), "{summary}");
     let _ = std::fs::remove_dir_all(&a);
     let _ = std::fs::remove_dir_all(&b);
 }
@@ -396,7 +400,7 @@ fn study_checks_have_verdicts_a_tally_and_an_exit_code_and_a_merge_judges_alike(
     );
     assert!(
         lines[4]
-            .contains("member 11 (speed = 0 m/s, theta = 30 deg) gives no value (status failed"),
+            .contains("member 11 (speed = 0 m/s, theta = 30 deg) gives no value (status refused"),
         "{}",
         lines[4]
     );
