@@ -25,22 +25,7 @@ pub fn check(sc: &Scenario) -> Result<(), InputError> {
     let mut error = |path: &str, message: String| {
         found.push(Diagnostic::new(&sc.file, None, path, message));
     };
-    let v = &sc.vehicle;
-    let masses = [
-        v.payload_kg,
-        v.structure_kg,
-        v.propellant_kg,
-        v.residual_propellant_kg,
-    ];
-    let sum = if v.residual_propellant_kg == 0.0 {
-        ("payload + structure + propellant", &masses[..3])
-    } else {
-        (
-            "payload + structure + propellant + residual propellant",
-            &masses[..],
-        )
-    };
-    if let Err(m) = units::finite_sum(&format!("the launch mass in kg ({})", sum.0), sum.1) {
+    if let Err(m) = launch_mass(&sc.vehicle) {
         error("vehicle.mass", m);
     }
     for (what, name, path) in names(sc) {
@@ -105,6 +90,26 @@ pub fn check(sc: &Scenario) -> Result<(), InputError> {
     } else {
         Err(InputError { diagnostics: found })
     }
+}
+
+/// The launch mass, kg, or why it is not a finite number (the sum of finite masses can
+/// overflow).
+fn launch_mass(v: &super::model::Vehicle) -> Result<f64, String> {
+    let masses = [
+        v.payload_kg,
+        v.structure_kg,
+        v.propellant_kg,
+        v.residual_propellant_kg,
+    ];
+    let (what, parts) = if v.residual_propellant_kg == 0.0 {
+        ("payload + structure + propellant", &masses[..3])
+    } else {
+        (
+            "payload + structure + propellant + residual propellant",
+            &masses[..],
+        )
+    };
+    units::finite_sum(&format!("the launch mass in kg ({what})"), parts)
 }
 
 /// What the run would refuse at t = 0, entering the first phase from the launch state (the

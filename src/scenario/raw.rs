@@ -358,7 +358,7 @@ pub enum InducedChoice {
 #[derive(Debug)]
 pub enum DragFile {
     Constant(f64),
-    Table(TableFile),
+    Table(Box<TableFile>),
 }
 
 impl<'de> Deserialize<'de> for DragFile {
@@ -383,7 +383,7 @@ impl<'de> Deserialize<'de> for DragFile {
             }
             fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<Self::Value, A::Error> {
                 TableFile::deserialize(de::value::MapAccessDeserializer::new(map))
-                    .map(DragFile::Table)
+                    .map(|t| DragFile::Table(Box::new(t)))
             }
         }
         deserializer.deserialize_any(DragVisitor)

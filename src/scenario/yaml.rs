@@ -61,7 +61,7 @@ pub fn read_text(file: &Path) -> Result<String, InputError> {
 /// Deserialize YAML `text` (the contents of `file`) as a `T`. A quantity that cannot be read
 /// (a unit unknown, missing or of the wrong kind) does not stop the file: it is reported, a
 /// placeholder of the right kind takes its place and the file is read again, so every such
-/// error is reported together (up to [`MAX_VALUE_ERRORS`], in files up to 256 KiB); any other
+/// error is reported together (up to 50, in files up to 256 KiB); any other
 /// error ends the reading.
 pub fn parse_str<T: DeserializeOwned>(file: &Path, text: &str) -> Result<T, InputError> {
     let only_comments = text
@@ -101,7 +101,7 @@ pub fn parse_str<T: DeserializeOwned>(file: &Path, text: &str) -> Result<T, Inpu
 }
 
 /// Most unreadable quantities reported from one file before the reading stops.
-pub const MAX_VALUE_ERRORS: usize = 50;
+const MAX_VALUE_ERRORS: usize = 50;
 
 /// Largest file read again after an unreadable quantity, bytes (each reading after one tries
 /// a few placeholders; a hand-written scenario is a few kilobytes).
