@@ -280,10 +280,18 @@ fn run(
     let mut out = Printer::new(std::io::stdout().lock());
     let mut tally = Tally::default();
     let mut run_failed = false;
-    let outcomes = suite::run_all(scenarios, settings.jobs);
+    let outcomes = suite::run_files(scenarios, &files, settings.jobs);
     for outcome in &outcomes {
         let sc = &outcome.scenario;
         let name = text::escape_controls(&sc.name);
+        if outcome.reference {
+            // Flown as the base of a `relative_to` check only: its failure is the reason of
+            // that check's verdict; it has no report folder and its own checks are not run.
+            if let Err(e) = &outcome.run {
+                say!("error: {}", text::message(&e.to_string()));
+            }
+            continue;
+        }
         match &outcome.run {
             Ok(traj) => {
                 for w in &traj.warnings {
@@ -623,17 +631,23 @@ fn inspect(args: &InspectArgs) -> Result<String, String> {
             let p = program.as_ref().ok_or("give --propulsion or --scenario")?;
             series::thrust(p, atmosphere, &altitudes()?)
         }
-        What::Drag => series::drag(&build_up()?, &machs()?, alphas[0].to_radians()),
-        What::Lift => series::lift(&build_up()?, &machs()?, &alphas),
+        What::Drag | What::Lift => {
+            let aero = &need_vehicle()?.aerodynamics;
+            let table = match args.what {
+                What::Drag => series::drag_of(aero, &machs()?, alphas[0].to_radians()),
+                _ => series::lift_of(aero, &machs()?, &alphas),
+            };
+            let note = series::reference_area_note(aero);
+            return Ok(match args.format {
+                Format::Csv => format!("# {note}\n{}", table.to_csv()),
+                Format::Table => format!("{note}\n{}", table.to_table(6)),
+            });
+        }
         What::MaxLd => series::max_lift_to_drag(&build_up()?, &machs()?),
         What::CenterOfPressure => series::center_of_pressure(&geometry()?, &machs()?),
         What::FinArea => series::fin_area_required(&machs()?, 60f64.to_radians()),
         What::Table => {
-            return Ok(series::aerodynamics_tables_yaml(
-                &build_up()?,
-                &machs()?,
-                &alphas,
-            ));
+            return series::aerodynamics_tables_yaml(&build_up()?, &machs()?, &alphas);
         }
     };
     Ok(match args.format {
@@ -667,7 +681,15 @@ fn write_figures_and_pdf(
         studies,
         study_notes,
     };
-    report::write_pdf_report(&reports.join("report.pdf"), &info, outcomes, &drawn.charts)?;
+    // The PDF's tables list the scenarios run; the `relative_to` bases flown for them
+    // (`suite::load_all` puts them last) drew their figures only.
+    let run = outcomes.iter().take_while(|o| !o.reference).count();
+    report::write_pdf_report(
+        &reports.join("report.pdf"),
+        &info,
+        &outcomes[..run],
+        &drawn.charts,
+    )?;
     Ok(drawn.notes)
 }
 

@@ -22,11 +22,14 @@ const NO_PLACE: &[&str] = &["empty-file", "step-budget-1000-phases"];
 /// Those below are refused by `scenario::guard`, which sees the checked model without places;
 /// they gain one when `build` applies the same rule at the field.
 const KNOWN_UNPLACED: &[&str] = &[
+    "ballistic-from-rest",
     "ballistic-launch-at-90-deg",
     "check-id-with-newline",
     "launch-mass-overflow",
     "max-steps-too-large",
     "phase-name-with-newline",
+    "propellant-without-propulsion-on-the-pad",
+    "vertical-guidance-on-a-tilted-launch",
     "zero-propellant-open-segment",
 ];
 
@@ -40,6 +43,7 @@ const KNOWN_ACCEPTED: &[&str] = &[];
 const DIAGNOSTIC_COUNTS: &[(&str, usize)] = &[
     ("audit-needs-what-the-vehicle-lacks", 4),
     ("several-semantic-problems", 5),
+    ("several-unit-errors", 4),
 ];
 
 /// The corpus files, sorted, outside `includes/`.
