@@ -642,8 +642,8 @@ fn inspect(args: &InspectArgs) -> Result<String, String> {
     })
 }
 
-/// The thesis figures into `<reports>/figures/` and `<reports>/report.pdf`; the notes say
-/// which figures could not be drawn.
+/// The thesis figures and the figures of the studies with results into `<reports>/figures/`,
+/// and `<reports>/report.pdf`; the notes say which figures could not be drawn.
 fn write_figures_and_pdf(
     reports: &Path,
     scenarios: &Path,
@@ -658,6 +658,7 @@ fn write_figures_and_pdf(
             Err(note) => study_notes.push(note),
         }
     }
+    report::write_study_figures(&reports.join("figures"), &studies)?;
     let info = report::pdf::ReportInfo {
         version: env!("CARGO_PKG_VERSION").to_string(),
         date: report_date(),

@@ -57,8 +57,10 @@ fn scenario_charts() -> Vec<Chart> {
     scenario::charts(&o.scenario.name, &scenario::caption(&o.scenario), traj)
 }
 
-/// The test studies (a sweep with checks, a sensitivity, a Monte Carlo), run once into a
-/// temporary reports folder: their figures and their report sections.
+/// The test studies (an optimisation at each speed, a sweep with checks over the same
+/// speeds, a sensitivity, a Monte Carlo), run once into a temporary reports folder: their
+/// figures and their report sections. The optimisation runs first, so the sweep's figure
+/// marks its optima.
 fn studies() -> &'static (Vec<Chart>, Vec<pdf::StudySection>) {
     static STUDIES: OnceLock<(Vec<Chart>, Vec<pdf::StudySection>)> = OnceLock::new();
     STUDIES.get_or_init(|| {
@@ -68,6 +70,7 @@ fn studies() -> &'static (Vec<Chart>, Vec<pdf::StudySection>) {
         let options = wingrange::scenario::LoadOptions::confined_to_current_dir();
         let (mut charts, mut sections) = (Vec::new(), Vec::new());
         for file in [
+            "tests/studies/vacuum-ballistic-optima.yaml",
             "tests/studies/vacuum-ballistic-checks.yaml",
             "tests/studies/vacuum-vertical-sensitivity.yaml",
             "tests/studies/vacuum-vertical-monte-carlo.yaml",
@@ -106,6 +109,7 @@ fn study_figures_are_drawn_and_their_data_match_their_snapshot() {
             "histogram-velocity-burnout-ft-s",
             "histogram-altitude-burnout-ft",
             "scatter-velocity-burnout-ft-s-altitude-burnout-ft",
+            "convergence-velocity-burnout-ft-s",
         ]
     );
     let text: String = studies()
@@ -114,6 +118,71 @@ fn study_figures_are_drawn_and_their_data_match_their_snapshot() {
         .map(|c| c.data_text(SNAPSHOT_POINTS))
         .collect();
     snapshot_settings().bind(|| insta::assert_snapshot!("figures__studies", text));
+}
+
+#[test]
+fn a_sweep_figure_marks_the_optimisers_optima_on_its_lines() {
+    use wingrange::report::figures::MarkKind;
+    let sweep = &studies().0[0];
+    let optima: Vec<(f64, f64)> = sweep
+        .marks
+        .iter()
+        .filter(|m| m.kind == MarkKind::Optimum)
+        .map(|m| (m.x, m.y))
+        .collect();
+    // R = v^2 sin(2 theta) / g: largest at 45 deg, v^2 / g, at 500 and 1000 m/s.
+    let g = 9.80665;
+    let expected = [
+        (45.0, 500.0_f64.powi(2) / g),
+        (45.0, 1000.0_f64.powi(2) / g),
+    ];
+    assert_eq!(optima.len(), 2, "{:?}", sweep.marks);
+    for (x, y) in expected {
+        assert!(
+            optima
+                .iter()
+                .any(|o| (o.0 - x).abs() < 1e-5 && (o.1 / y - 1.0).abs() < 1e-9),
+            "no optimum at ({x}, {y}): {optima:?}"
+        );
+    }
+    let legend: Vec<&str> = sweep.series.iter().map(|s| s.label.as_str()).collect();
+    assert!(
+        legend.contains(&"1000 m/s (optimum 45.00 deg: 101,972)"),
+        "{legend:?}"
+    );
+    assert!(
+        sweep.caption.contains("vacuum-ballistic-optima"),
+        "{}",
+        sweep.caption
+    );
+}
+
+#[test]
+fn the_monte_carlo_convergence_figure_is_the_running_mean_and_its_standard_error() {
+    let values = [1.0, 3.0, 2.0, 6.0];
+    let run = study::charts::running_mean(&values);
+    let means: Vec<f64> = run.iter().map(|r| r.1).collect();
+    assert_eq!(means, [1.0, 2.0, 2.0, 3.0]);
+    assert!(run[0].2.is_nan(), "no standard error from one sample");
+    // n = 4: s^2 = (4 + 0 + 1 + 9) / 3, standard error s / 2.
+    assert!((run[3].2 - (14.0_f64 / 3.0).sqrt() / 2.0).abs() < 1e-12);
+    let chart = studies()
+        .0
+        .iter()
+        .find(|c| c.slug.starts_with("convergence-"))
+        .unwrap_or_else(|| panic!("no convergence figure"));
+    let band = &chart.series[0].points;
+    let mean = &chart.series[1].points;
+    assert_eq!(band.len(), 2 * (mean.len() - 1), "band from 2 samples on");
+    let last = mean[mean.len() - 1];
+    assert_eq!(chart.x.range, Some((0.0, last.0)));
+    // The band's upper edge ends above the final mean, its lower edge (drawn back) below.
+    let (upper, lower) = (band[mean.len() - 2], band[mean.len() - 1]);
+    assert_eq!(upper.0, last.0);
+    assert!(
+        upper.1 > last.1 && lower.1 < last.1,
+        "{upper:?} {lower:?} {last:?}"
+    );
 }
 
 #[test]

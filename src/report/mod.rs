@@ -1,6 +1,7 @@
 //! Reports: `reports/<scenario>/trajectory.csv`, `summary.json` and the run's plots (the
-//! folder replaced whole by each run), the thesis figures in `reports/figures/`, the PDF
-//! report, all written atomically, and the console lines of the check verdicts.
+//! folder replaced whole by each run), the thesis figures and the studies' figures in
+//! `reports/figures/`, the PDF report, all written atomically, and the console lines of the
+//! check verdicts.
 
 mod atomic;
 pub mod console;
@@ -77,6 +78,20 @@ pub fn write_thesis_figures(
         figures::write_chart(dir, chart)?;
     }
     Ok(drawn)
+}
+
+/// Draw the figures of the studies in the report into `dir` as `<study>-<slug>.png` and
+/// `.svg`: drawn again from the studies' files when the report is made, so a sweep's figure
+/// carries the optima of optimisations run after it.
+pub fn write_study_figures(dir: &Path, studies: &[pdf::StudySection]) -> std::io::Result<()> {
+    for study in studies {
+        for chart in &study.charts {
+            let mut named = chart.clone();
+            named.slug = format!("{}-{}", study.name, chart.slug);
+            figures::write_chart(dir, &named)?;
+        }
+    }
+    Ok(())
 }
 
 /// Write the PDF report to `path` atomically (a failure leaves the previous one intact).

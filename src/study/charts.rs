@@ -1,7 +1,8 @@
 //! The figures of a sensitivity and of a Monte Carlo, drawn from the study's own files (so a
 //! merged study draws the same): a tornado of the ranked elasticities of each result
 //! (`sensitivity.csv`), a histogram of each result over the samples with its mean and 5/95
-//! percentiles, and the impact scatter (`study.csv`).
+//! percentiles, the impact scatter, and the convergence of the first result's mean with the
+//! number of samples (`study.csv`).
 
 use super::Study;
 use super::figure::slug;
@@ -131,7 +132,87 @@ pub fn monte_carlo(study: &Study, dir: &Path) -> std::io::Result<Vec<Chart>> {
         .map(|(r, v)| histogram(study, &r.label, v))
         .collect();
     charts.extend(scatter(study, &values));
+    if let (Some(first), Some(v)) = (study.results.first(), values.first())
+        && v.len() > 2
+    {
+        charts.push(convergence(study, &first.label, v));
+    }
     Ok(charts)
+}
+
+/// The mean and the standard error of the mean of the first n values, for n = 1, 2, ...:
+/// (n, mean, s / sqrt(n)), s the sample standard deviation of those n (NaN for n = 1).
+/// Welford's update (B. P. Welford, Technometrics 4(3), 1962, 419-420): mean_n = mean_{n-1}
+/// + (x_n - mean_{n-1}) / n, M_n = M_{n-1} + (x_n - mean_{n-1})(x_n - mean_n), s^2 = M_n/(n-1).
+pub fn running_mean(values: &[f64]) -> Vec<(f64, f64, f64)> {
+    let (mut mean, mut m2) = (0.0, 0.0);
+    values
+        .iter()
+        .enumerate()
+        .map(|(k, &x)| {
+            let n = (k + 1) as f64;
+            let delta = x - mean;
+            mean += delta / n;
+            m2 += delta * (x - mean);
+            let se = if k > 0 {
+                (m2 / (n - 1.0)).sqrt() / n.sqrt()
+            } else {
+                f64::NAN
+            };
+            (n, mean, se)
+        })
+        .collect()
+}
+
+/// Samples from which the convergence figure's vertical range is taken: the band of the
+/// first few samples is wide and would flatten the rest.
+const SETTLED: usize = 20;
+
+/// The convergence of a Monte Carlo: the running mean of `label` against the number of
+/// samples, with its +/- 1 standard-error band.
+fn convergence(study: &Study, label: &str, values: &[f64]) -> Chart {
+    let run = running_mean(values);
+    let band: Vec<(f64, f64)> = run
+        .iter()
+        .skip(1)
+        .map(|&(n, m, se)| (n, m + se))
+        .chain(run.iter().skip(1).rev().map(|&(n, m, se)| (n, m - se)))
+        .collect();
+    let from = SETTLED.min(run.len() - 1);
+    let (lo, hi) = run[from..]
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &(_, m, se)| {
+            (a.min(m - se), b.max(m + se))
+        });
+    let pad = 0.1 * (hi - lo).max(f64::EPSILON * hi.abs());
+    let (n, mean, se) = run[run.len() - 1];
+    let means: Vec<(f64, f64)> = run.iter().map(|&(n, m, _)| (n, m)).collect();
+    Chart::new(
+        format!("convergence-{}", slug(label)),
+        format!("{}: running mean of {label}", study.name),
+        Axis::new("samples").range(0.0, n),
+        Axis::new(label.to_string()).range(lo - pad, hi + pad),
+    )
+    .styled("+/- 1 standard error of the mean", band, Line::Filled, 0)
+    .styled("mean of the first n samples", means, Line::Solid, 1)
+    .styled(
+        format!("mean of all {n} samples: {}", super::figure::shown(mean)),
+        vec![(0.0, mean), (n, mean)],
+        Line::Dashed,
+        7,
+    )
+    .caption(format!(
+        "Study {} ({}): the mean of the first n samples that gave a result, in sample order \
+         (study.csv), and its standard error s/sqrt(n), s the standard deviation of those n \
+         (Welford's update); after {n} samples {} +/- {} ({} %). The vertical range is that of \
+         the band from {} samples on.",
+        study.name,
+        study.file.display(),
+        super::figure::shown(mean),
+        significant(se, 3),
+        significant(100.0 * se / mean.abs(), 2),
+        from + 1,
+    ))
 }
 
 fn histogram(study: &Study, label: &str, values: &[f64]) -> Chart {

@@ -55,6 +55,7 @@ pub fn bands<'a, DB: DrawingBackend>(
     let kinds = [
         (MarkKind::Reference, "thesis value"),
         (MarkKind::Computed, "wingrange value"),
+        (MarkKind::Optimum, "optimiser's optimum"),
         (MarkKind::Event, "event"),
     ];
     for (kind, text) in kinds {

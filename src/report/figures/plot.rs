@@ -39,7 +39,22 @@ fn ranges(chart: &Chart, plot_px: (u32, u32)) -> [(f64, f64); 3] {
     if chart.equal_aspect {
         (x, y) = equal_aspect(x, y, plot_px);
     }
+    let y2 = match &chart.y2 {
+        Some(axis) if axis.range.is_none() => zero_aligned(y, y2),
+        _ => y2,
+    };
     [x, y, y2]
+}
+
+/// A right-hand range that starts at zero, extended below so that its zero is level with the
+/// left axis's zero when the left range reaches below zero: the two curves' zeros (altitude
+/// and velocity at launch) are then drawn at one height.
+fn zero_aligned(left: (f64, f64), right: (f64, f64)) -> (f64, f64) {
+    if right.0 == 0.0 && right.1 > 0.0 && left.0 < 0.0 && left.1 > 0.0 {
+        (-right.1 * (-left.0) / left.1, right.1)
+    } else {
+        right
+    }
 }
 
 /// Widen one range so that a unit is as long on x as on y.
@@ -87,7 +102,19 @@ pub fn draw_plot<DB: DrawingBackend>(
         )?;
     }
     for s in &chart.series {
-        for run in finite_runs(&s.points, matches!(s.line, Line::Outline | Line::Filled)) {
+        let closed = matches!(s.line, Line::Outline | Line::Filled);
+        let y_range = if s.side == Side::Right { y2 } else { y };
+        let runs = finite_runs(&s.points, closed);
+        // Bars are filled shapes: plotters pins their corners to the frame, which is their
+        // clipped shape. A line or a dot outside the axes is cut at the frame instead.
+        let runs: Vec<Vec<(f64, f64)>> = match s.line {
+            Line::Filled => runs,
+            _ => runs
+                .iter()
+                .flat_map(|r| clipped(r, x, y_range, s.line == Line::Points))
+                .collect(),
+        };
+        for run in runs {
             let style = color(s.color).stroke_width(2);
             if s.line == Line::Points {
                 let dots = run
@@ -279,6 +306,87 @@ fn draw_mark<DB: DrawingBackend>(
     area.draw_text(&m.label, &font, (x, y)).map_err(err)
 }
 
+/// The parts of `run` inside the rectangle `x` by `y`: a line is cut where it crosses the
+/// frame (the crossing point kept, so the curve ends on the frame); with `dots`, the points
+/// inside.
+fn clipped(run: &[(f64, f64)], x: (f64, f64), y: (f64, f64), dots: bool) -> Vec<Vec<(f64, f64)>> {
+    let inside = |p: &(f64, f64)| p.0 >= x.0 && p.0 <= x.1 && p.1 >= y.0 && p.1 <= y.1;
+    if dots || run.len() < 2 {
+        let kept: Vec<(f64, f64)> = run.iter().copied().filter(inside).collect();
+        return if kept.is_empty() { vec![] } else { vec![kept] };
+    }
+    let mut parts: Vec<Vec<(f64, f64)>> = vec![];
+    let mut current: Vec<(f64, f64)> = vec![];
+    for pair in run.windows(2) {
+        match clip_segment(pair[0], pair[1], x, y) {
+            Some((a, b)) => {
+                if current.last() != Some(&a) {
+                    if current.len() > 1 {
+                        parts.push(std::mem::take(&mut current));
+                    }
+                    current.clear();
+                    current.push(a);
+                }
+                current.push(b);
+            }
+            None => {
+                if current.len() > 1 {
+                    parts.push(std::mem::take(&mut current));
+                }
+                current.clear();
+            }
+        }
+    }
+    if current.len() > 1 {
+        parts.push(current);
+    }
+    parts
+}
+
+/// The segment `p`-`q` cut to the rectangle `x` by `y` (Liang and Barsky, "A new concept and
+/// method for line clipping", ACM TOG 3, 1984); `None` when it lies outside.
+fn clip_segment(
+    p: (f64, f64),
+    q: (f64, f64),
+    x: (f64, f64),
+    y: (f64, f64),
+) -> Option<((f64, f64), (f64, f64))> {
+    let (dx, dy) = (q.0 - p.0, q.1 - p.1);
+    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+    for (d, gap) in [
+        (-dx, p.0 - x.0),
+        (dx, x.1 - p.0),
+        (-dy, p.1 - y.0),
+        (dy, y.1 - p.1),
+    ] {
+        if d == 0.0 {
+            if gap < 0.0 {
+                return None;
+            }
+        } else {
+            let t = gap / d;
+            if d < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+        }
+    }
+    if t0 > t1 {
+        return None;
+    }
+    let at = |t: f64| {
+        if t == 0.0 {
+            p
+        } else if t == 1.0 {
+            q
+        } else {
+            (p.0 + t * dx, p.1 + t * dy)
+        }
+    };
+    Some((at(t0), at(t1)))
+}
+
 /// The runs of consecutive finite points (a closed outline repeats its first point).
 fn finite_runs(points: &[(f64, f64)], closed: bool) -> Vec<Vec<(f64, f64)>> {
     let mut runs: Vec<Vec<(f64, f64)>> = vec![];
@@ -297,4 +405,42 @@ fn finite_runs(points: &[(f64, f64)], closed: bool) -> Vec<Vec<(f64, f64)>> {
         runs.push(current);
     }
     runs
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_line_leaving_the_frame_is_cut_on_it() {
+        // Down through the bottom at x = 1.5, back up through it at x = 3.5.
+        let run = [(0.0, 1.0), (1.0, 0.5), (2.0, -0.5), (3.0, -0.5), (4.0, 0.5)];
+        let parts = clipped(&run, (0.0, 4.0), (0.0, 2.0), false);
+        assert_eq!(
+            parts,
+            vec![
+                vec![(0.0, 1.0), (1.0, 0.5), (1.5, 0.0)],
+                vec![(3.5, 0.0), (4.0, 0.5)]
+            ]
+        );
+        // Wholly outside: nothing; wholly inside: unchanged.
+        assert!(clipped(&[(0.0, 5.0), (1.0, 6.0)], (0.0, 4.0), (0.0, 2.0), false).is_empty());
+        let inside = [(0.5, 0.5), (1.0, 1.0), (2.0, 1.5)];
+        assert_eq!(
+            clipped(&inside, (0.0, 4.0), (0.0, 2.0), false),
+            vec![inside.to_vec()]
+        );
+        // Dots: the ones inside.
+        let dots = clipped(&[(1.0, 1.0), (1.0, 3.0)], (0.0, 4.0), (0.0, 2.0), true);
+        assert_eq!(dots, vec![vec![(1.0, 1.0)]]);
+    }
+
+    #[test]
+    fn the_right_axis_zero_is_level_with_the_left_one() {
+        // Left -1..9: zero at 10 % of the height; right 0..900 becomes -100..900.
+        assert_eq!(zero_aligned((-1.0, 9.0), (0.0, 900.0)), (-100.0, 900.0));
+        // Left from zero, or a right axis that does not start at zero: unchanged.
+        assert_eq!(zero_aligned((0.0, 9.0), (0.0, 900.0)), (0.0, 900.0));
+        assert_eq!(zero_aligned((-1.0, 9.0), (50.0, 900.0)), (50.0, 900.0));
+    }
 }

@@ -147,7 +147,8 @@ fn draw_legend<DB: DrawingBackend>(bands: &Bands<DB>, chart: &Chart) -> DrawResu
     Ok(())
 }
 
-/// The symbol of a marked point: open black circle (thesis), filled red dot (wingrange).
+/// The symbol of a marked point: open black circle (thesis), filled red dot (wingrange),
+/// black diamond (an optimiser's optimum), black square (event).
 pub fn draw_mark_symbol<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     at: (i32, i32),
@@ -159,6 +160,17 @@ pub fn draw_mark_symbol<DB: DrawingBackend>(
             .map_err(err),
         MarkKind::Computed => area
             .draw(&Circle::new(at, 5, RGBColor(200, 0, 0).filled()))
+            .map_err(err),
+        MarkKind::Optimum => area
+            .draw(&Polygon::new(
+                vec![
+                    (at.0, at.1 - 7),
+                    (at.0 + 7, at.1),
+                    (at.0, at.1 + 7),
+                    (at.0 - 7, at.1),
+                ],
+                BLACK.filled(),
+            ))
             .map_err(err),
         MarkKind::Note => Ok(()),
         MarkKind::Event => area

@@ -147,23 +147,17 @@ pub fn fig24(outcomes: &[Outcome]) -> Result<Chart, String> {
     let impact = verdicts::find_measure(outcomes, name, "range", "impact");
     if let Some(e) = traj.events_named("impact").next() {
         let x = e.sample.state.range_m / FT;
-        chart = chart
-            .mark(
-                1_384_000.0,
-                0.0,
-                "thesis: impact at 1,384,000 ft",
-                MarkKind::Reference,
-            )
-            .mark(
-                x,
-                0.0,
-                format!(
-                    "impact at {} ft ({})",
-                    thousands(x),
-                    verdicts::label(impact)
-                ),
-                MarkKind::Computed,
-            );
+        // The two points are a pixel apart: one label names both.
+        chart = chart.mark(1_384_000.0, 0.0, "", MarkKind::Reference).mark(
+            x,
+            0.0,
+            format!(
+                "impact at {} ft, thesis 1,384,000 ft ({})",
+                thousands(x),
+                verdicts::label(impact)
+            ),
+            MarkKind::Computed,
+        );
     }
     if let Some(top) = traj
         .samples
@@ -172,6 +166,7 @@ pub fn fig24(outcomes: &[Outcome]) -> Result<Chart, String> {
     {
         let (x, v) = ((RANGE.of)(top), (VELOCITY.of)(top));
         let check = verdicts::find_measure(outcomes, name, "velocity", "max");
+        let mach = verdicts::find_measure(outcomes, name, "mach", "burnout");
         chart = chart
             .mark(x, 6360.0, "thesis: 6360 ft/s, M 6.5", MarkKind::Reference)
             .on_right()
@@ -179,9 +174,10 @@ pub fn fig24(outcomes: &[Outcome]) -> Result<Chart, String> {
                 x,
                 v,
                 format!(
-                    "{v:.0} ft/s, M {:.2} ({})",
+                    "{v:.0} ft/s ({}), M {:.2} ({})",
+                    verdicts::label(check),
                     top.forces.mach,
-                    verdicts::label(check)
+                    verdicts::label(mach)
                 ),
                 MarkKind::Computed,
             )
