@@ -260,7 +260,7 @@ fn histogram(study: &Study, label: &str, values: &[f64]) -> Chart {
     ] {
         chart.markers.push(crate::report::figures::chart::Marker {
             x,
-            label: format!("{name}: {}", significant(x, 5)),
+            label: format!("{name}: {}", super::figure::shown(x)),
         });
     }
     chart.caption(format!(

@@ -298,12 +298,12 @@ fn fixed(x: f64) -> String {
     format!("{x:.2}")
 }
 
-/// A result as shown in a legend: grouped when large (`1,384,121`), else 4 significant digits.
+/// A result as shown in a legend: grouped when large (`1,384,121`), else 5 significant digits.
 pub fn shown(y: f64) -> String {
     if y.abs() >= 1e4 {
         grouped(y)
     } else {
-        crate::units::significant(y, 4)
+        crate::units::significant(y, 5)
     }
 }
 
