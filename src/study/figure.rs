@@ -126,6 +126,9 @@ fn caption(study: &Study, others: &[&super::sweep::Axis], found: &[Optimum]) -> 
     )
 }
 
+/// A sweep's lines by key, each its points in member order.
+type Lines = BTreeMap<String, Vec<(f64, f64)>>;
+
 /// The lines of a sweep: `result` against the numeric column `x_name` of `study.csv`, keyed
 /// by the other varied axes' values (file names by their stem), in key order; `None` when a
 /// column is missing.
@@ -134,7 +137,7 @@ fn sweep_lines(
     x_name: &str,
     result: &str,
     others: &[&super::sweep::Axis],
-) -> std::io::Result<Option<BTreeMap<String, Vec<(f64, f64)>>>> {
+) -> std::io::Result<Option<Lines>> {
     let mut reader = csv::Reader::from_path(csv_file)?;
     let header = reader.headers()?.clone();
     let column = |name: &str| header.iter().position(|h| h == name);
@@ -142,7 +145,7 @@ fn sweep_lines(
         return Ok(None);
     };
     let group_cols: Vec<usize> = others.iter().filter_map(|a| column(&a.name)).collect();
-    let mut lines: BTreeMap<String, Vec<(f64, f64)>> = BTreeMap::new();
+    let mut lines = Lines::new();
     for record in reader.records() {
         let record = record?;
         let get = |c: usize| record.get(c).unwrap_or("");
@@ -159,7 +162,7 @@ fn sweep_lines(
 /// An optimiser's best point for one line of a sweep's figure.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Optimum {
-    /// The line's key (the other axes' values, as [`sweep_lines`] makes it).
+    /// The line's key: the other axes' values, file names by their stem, joined by ", ".
     pub key: String,
     /// The optimum of the field, in the sweep axis's unit.
     pub x: f64,

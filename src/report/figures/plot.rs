@@ -1,7 +1,7 @@
 //! The plot proper: axes with labels and units, grid, series, marked points and vertical
 //! markers, with an optional right-hand axis.
 
-use super::chart::{Chart, Line, Mark, Side};
+use super::chart::{Chart, Line, Mark, Series, Side};
 use super::font::FAMILY;
 use super::layout::LABEL_SIZE;
 use super::render::{color, draw_mark_symbol};
@@ -102,58 +102,69 @@ pub fn draw_plot<DB: DrawingBackend>(
         )?;
     }
     for s in &chart.series {
-        let closed = matches!(s.line, Line::Outline | Line::Filled);
-        let y_range = if s.side == Side::Right { y2 } else { y };
-        let runs = finite_runs(&s.points, closed);
-        // Bars are filled shapes: plotters pins their corners to the frame, which is their
-        // clipped shape. A line or a dot outside the axes is cut at the frame instead.
-        let runs: Vec<Vec<(f64, f64)>> = match s.line {
-            Line::Filled => runs,
-            _ => runs
-                .iter()
-                .flat_map(|r| clipped(r, x, y_range, s.line == Line::Points))
-                .collect(),
-        };
-        for run in runs {
-            let style = color(s.color).stroke_width(2);
-            if s.line == Line::Points {
-                let dots = run
-                    .iter()
-                    .map(|&p| Circle::new(p, 3, color(s.color).mix(0.6).filled()));
-                match s.side {
-                    Side::Left => ctx.draw_series(dots).map(|_| ()),
-                    Side::Right => ctx.draw_secondary_series(dots).map(|_| ()),
-                }
-                .map_err(err)?;
-                continue;
-            }
-            if s.line == Line::Filled {
-                let fill = color(s.color).mix(0.55).filled();
-                let bar = std::iter::once(Polygon::new(run.clone(), fill));
-                match s.side {
-                    Side::Left => ctx.draw_series(bar).map(|_| ()),
-                    Side::Right => ctx.draw_secondary_series(bar).map(|_| ()),
-                }
-                .map_err(err)?;
-            }
-            match (s.side, s.line) {
-                (Side::Right, Line::Dashed) => ctx
-                    .draw_secondary_series(DashedLineSeries::new(run, 9, 6, style))
-                    .map(|_| ()),
-                (Side::Right, _) => ctx
-                    .draw_secondary_series(LineSeries::new(run, style))
-                    .map(|_| ()),
-                (Side::Left, Line::Dashed) => ctx
-                    .draw_series(DashedLineSeries::new(run, 9, 6, style))
-                    .map(|_| ()),
-                (Side::Left, _) => ctx.draw_series(LineSeries::new(run, style)).map(|_| ()),
-            }
-            .map_err(err)?;
-        }
+        draw_series(&mut ctx, s, x, if s.side == Side::Right { y2 } else { y })?;
     }
     let pixels: Vec<(i32, i32)> = chart.marks.iter().map(|m| mark_pixel(&ctx, m)).collect();
     for m in &chart.marks {
         draw_mark(&ctx, m, &pixels)?;
+    }
+    Ok(())
+}
+
+/// One series on its axis (`y_range` its vertical range): lines and dots cut at the frame, bars
+/// filled.
+fn draw_series<DB: DrawingBackend>(
+    ctx: &mut Plot<'_, DB>,
+    s: &Series,
+    x: (f64, f64),
+    y_range: (f64, f64),
+) -> Result<(), String> {
+    let closed = matches!(s.line, Line::Outline | Line::Filled);
+    let runs = finite_runs(&s.points, closed);
+    // Bars are filled shapes: plotters pins their corners to the frame, which is their
+    // clipped shape. A line or a dot outside the axes is cut at the frame instead.
+    let runs: Vec<Vec<(f64, f64)>> = match s.line {
+        Line::Filled => runs,
+        _ => runs
+            .iter()
+            .flat_map(|r| clipped(r, x, y_range, s.line == Line::Points))
+            .collect(),
+    };
+    for run in runs {
+        let style = color(s.color).stroke_width(2);
+        if s.line == Line::Points {
+            let dots = run
+                .iter()
+                .map(|&p| Circle::new(p, 3, color(s.color).mix(0.6).filled()));
+            match s.side {
+                Side::Left => ctx.draw_series(dots).map(|_| ()),
+                Side::Right => ctx.draw_secondary_series(dots).map(|_| ()),
+            }
+            .map_err(err)?;
+            continue;
+        }
+        if s.line == Line::Filled {
+            let fill = color(s.color).mix(0.55).filled();
+            let bar = std::iter::once(Polygon::new(run.clone(), fill));
+            match s.side {
+                Side::Left => ctx.draw_series(bar).map(|_| ()),
+                Side::Right => ctx.draw_secondary_series(bar).map(|_| ()),
+            }
+            .map_err(err)?;
+        }
+        match (s.side, s.line) {
+            (Side::Right, Line::Dashed) => ctx
+                .draw_secondary_series(DashedLineSeries::new(run, 9, 6, style))
+                .map(|_| ()),
+            (Side::Right, _) => ctx
+                .draw_secondary_series(LineSeries::new(run, style))
+                .map(|_| ()),
+            (Side::Left, Line::Dashed) => ctx
+                .draw_series(DashedLineSeries::new(run, 9, 6, style))
+                .map(|_| ()),
+            (Side::Left, _) => ctx.draw_series(LineSeries::new(run, style)).map(|_| ()),
+        }
+        .map_err(err)?;
     }
     Ok(())
 }
