@@ -56,9 +56,26 @@ pub fn fig21(inputs: &Inputs, outcomes: &[Outcome]) -> Chart {
                 grouped(thrust)
             ),
         };
-        chart = chart.mark(0.0, thrust, text, MarkKind::Reference);
-        if let Some(f) = computed {
-            chart = chart.mark(0.0, f, "", MarkKind::Computed);
+        // The label goes on the lower of the two points, and so under both (the rising
+        // curve starts at them and goes up to the right).
+        match computed {
+            Some(f) if f < thrust => {
+                chart = chart.mark(0.0, thrust, "", MarkKind::Reference).mark(
+                    0.0,
+                    f,
+                    text,
+                    MarkKind::Computed,
+                );
+            }
+            Some(f) => {
+                chart = chart.mark(0.0, thrust, text, MarkKind::Reference).mark(
+                    0.0,
+                    f,
+                    "",
+                    MarkKind::Computed,
+                );
+            }
+            None => chart = chart.mark(0.0, thrust, text, MarkKind::Reference),
         }
     }
     chart.caption(
