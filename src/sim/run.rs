@@ -3,7 +3,7 @@
 //! A phase is flown in legs. A leg is one call of the integrator with a fixed right-hand
 //! side (one guidance [`Mode`], one thrust segment) and a list of watched functions
 //! ([`super::watch`]); it stops at the next known time or just past the first sign change,
-//! and the loop handles each [`LegStop`] in one `match` arm:
+//! and the loop ([`phase`]) handles each [`LegStop`] in one `match` arm:
 //! - `Reached`: a known time (segment burnout, a time condition, the phase's guard);
 //! - `Located`: an event located to 1e-10 s: a phase end, the ground, a guidance switch or
 //!   an atmosphere breakpoint, by the watched function's [`Role`];
@@ -18,16 +18,17 @@ use super::dynamics::{Dynamics, Environment, PhaseSchedule, Scaling, State, Stat
 use super::error::SimError;
 use super::integrate::{EventFunction, Leg, LegFailure, SolverStats, Stop, integrate_leg};
 use super::locate::{Located, locate_first};
-use super::record::{EventRecord, PhaseEnd, PhaseRecord, Sample, Trajectory};
-use super::watch::{Role, Watch, watch_list};
-use crate::guidance::{self, Mode, Switch, ToMode, pitch_over, schedule};
+use super::record::{EventRecord, PhaseEnd, Sample, Trajectory};
+use super::watch::{Role, Watch};
+use crate::guidance::{self, Mode, Switch, pitch_over, schedule};
 use crate::propulsion::{Segment, ThrustProgram};
-use crate::scenario::{EndCondition, MAX_STORED_STEPS, Phase, PitchOver, Scenario, event_names};
+use crate::scenario::{EndCondition, Phase, PitchOver, Scenario, event_names};
 use std::f64::consts::FRAC_PI_2;
 
 mod dense;
 mod extrema;
 mod pad;
+mod phase;
 
 /// The accepted points of `leg`, its last one replaced by `end` when the leg stopped at a
 /// located event (the step past it is not part of the flight).
@@ -430,131 +431,6 @@ impl<'a> Runner<'a> {
             ));
         }
         Ok(mode)
-    }
-
-    /// Fly phase `k` from (`t`, `state`); returns the time, state and reason at its end.
-    fn fly_phase(
-        &mut self,
-        k: usize,
-        mut t: f64,
-        state: State,
-    ) -> Result<(f64, State, PhaseEnd), Box<SimError>> {
-        let phase = &self.sc.phases[k];
-        let start = t;
-        let state = self.stage(k, t, state)?;
-        let state = enter(phase, state).map_err(|r| self.fail(&phase.name, t, state, r))?;
-        let (t_liftoff, state) = self.hold_on_pad(k, t, state)?;
-        t = t_liftoff;
-        let mut y = self.scaling.to_vector(&state);
-        self.schedule = phase.guidance.schedule().map(|schedule| PhaseSchedule {
-            schedule,
-            phase_start_s: start,
-        });
-        let mut pitching = phase
-            .pitch_over
-            .filter(|p| (p.to_rad - state.flight_path_angle_rad).abs() > PITCH_OVER_DONE_RAD)
-            .map(|p| (p, pitch_over::turn_mode(&p, state.flight_path_angle_rad)));
-        let mut mode = self.initial_mode(k, (t, &y), pitching);
-        let mut log = PhaseLog::default();
-        // The next leg's first trial step: the last free step of the previous leg.
-        let mut step_hint = None;
-        let end = loop {
-            let dynamics = self.dynamics(mode, t);
-            let (t_stop, timed) = next_timed_stop(self.engine, phase, start, t);
-            let switches = match pitching {
-                Some((pitch_over, turn)) => pitch_over::switches(&pitch_over, turn, mode),
-                None => guidance::switches(&phase.guidance, mode),
-            };
-            let watch = watch_list(phase, &switches, &dynamics);
-            let (leg, stop, location) =
-                self.fly_leg(phase, &dynamics, (t, y), (t_stop, step_hint), &watch)?;
-            step_hint = leg.step_hint().or(step_hint);
-            log.stats.add(leg.stats);
-            log.location_stats.add(location);
-            if self.traj.samples.len() as u64 + leg.states.len() as u64 > MAX_STORED_STEPS {
-                return Err(self.fail(
-                    &phase.name,
-                    t,
-                    self.scaling.to_state(&y),
-                    format!(
-                        "the run would store more than {MAX_STORED_STEPS} steps (memory and \
-                         trajectory.csv grow with each): shorten the flight, raise \
-                         solver.max_step, or loosen solver.rtol"
-                    ),
-                ));
-            }
-            let located = match &stop {
-                LegStop::Located(found, _) => Some((found.time_s, found.state)),
-                _ => None,
-            };
-            self.locate_extrema(k, &leg, located, &dynamics)?;
-            self.dense_output(k, &leg, located, &dynamics)?;
-            let n = leg.states.len();
-            let last = leg.states.last().copied().unwrap_or(y);
-            match stop {
-                LegStop::Reached => {
-                    self.record_steps(&leg, n.saturating_sub(1), k, &dynamics);
-                    (t, y) = (t_stop, last);
-                    let sample = Sample::observe(t, k, &y, &dynamics);
-                    self.push_sample(sample);
-                    if let Some(end) = self.timed_end(k, timed, &dynamics, (sample, &y))? {
-                        break end;
-                    }
-                }
-                LegStop::Unconfirmed => {
-                    self.record_steps(&leg, n, k, &dynamics);
-                    (t, y) = (leg.times[n - 1], last);
-                }
-                LegStop::Located(found, role) => {
-                    self.record_steps(&leg, n - 1, k, &dynamics);
-                    (t, y) = (found.time_s, found.state);
-                    let sample = Sample::observe(t, k, &y, &dynamics);
-                    self.push_sample(sample);
-                    let end = match role {
-                        Role::Breakpoint => None,
-                        Role::Switch(switch) => {
-                            if switch.to == ToMode::PhaseLaw {
-                                pitching = None;
-                            }
-                            mode = self.switch_mode(k, &switch, (t, &y), &mut log)?;
-                            let sample = Sample::observe(t, k, &y, &self.dynamics(mode, t));
-                            self.push_phase_event(k, switch.event, sample);
-                            None
-                        }
-                        Role::Notice(event) => {
-                            self.notice(k, event, sample);
-                            None
-                        }
-                        Role::End(condition) => Some(PhaseEnd::Condition(condition)),
-                        Role::Ground => Some(PhaseEnd::Ground),
-                    };
-                    if let Some(end) = end {
-                        self.push_end_event(k, end, sample);
-                        break end;
-                    }
-                }
-            }
-        };
-        if let Some((pitch_over, _)) = pitching {
-            self.traj.warnings.push(format!(
-                "phase '{}' ended at t = {t:.3} s before its pitch_over reached {} deg (theta \
-                 is {:.3} deg): the turn is too slow for the phase (a higher rate or load \
-                 factor, or a longer phase)",
-                phase.name,
-                pitch_over.to_rad.to_degrees(),
-                self.scaling.to_state(&y).flight_path_angle_rad.to_degrees()
-            ));
-        }
-        self.traj.phases.push(PhaseRecord {
-            name: phase.name.clone(),
-            guidance: phase.guidance.name(),
-            start_s: start,
-            end_s: t,
-            end_reason: end,
-            stats: log.stats,
-            event_location_stats: log.location_stats,
-        });
-        Ok((t, self.scaling.to_state(&y), end))
     }
 
     /// The phase end at a known time, if any: a burnout, a time condition, or the guard

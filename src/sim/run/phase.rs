@@ -1,0 +1,233 @@
+//! One phase, flown leg by leg: the set-up at its start, one `match` on each leg's
+//! [`LegStop`], one helper that records a leg's steps, and the phase's record at its end.
+//!
+//! Post-conditions of [`Runner::fly_phase`]: every accepted step of every leg is recorded
+//! once (a leg's first point is the previous leg's last); the phase's end event is recorded
+//! at the returned time and state; the phase's [`PhaseRecord`] carries the work of its legs
+//! and of its event location.
+
+use super::{
+    LegStop, PITCH_OVER_DONE_RAD, PhaseLog, PitchingOver, Runner, SimError, enter, next_timed_stop,
+};
+use crate::guidance::{self, Mode, ToMode, pitch_over};
+use crate::scenario::{MAX_STORED_STEPS, Phase};
+use crate::sim::dynamics::{Dynamics, PhaseSchedule, State, StateVector};
+use crate::sim::integrate::Leg;
+use crate::sim::record::{PhaseEnd, PhaseRecord, Sample};
+use crate::sim::watch::{Role, watch_list};
+
+/// Where the phase being flown is: the state between legs.
+struct PhaseFlight {
+    t: f64,
+    y: StateVector,
+    mode: Mode,
+    /// The finite pitch-over still turning, if any.
+    pitching: Option<PitchingOver>,
+    /// The next leg's first trial step: the last free step of the previous leg.
+    step_hint: Option<f64>,
+    log: PhaseLog,
+}
+
+impl Runner<'_> {
+    /// Fly phase `k` from (`t`, `state`); returns the time, state and reason at its end.
+    pub(super) fn fly_phase(
+        &mut self,
+        k: usize,
+        t: f64,
+        state: State,
+    ) -> Result<(f64, State, PhaseEnd), Box<SimError>> {
+        let start = t;
+        let mut flight = self.begin_phase(k, t, state)?;
+        let end = loop {
+            if let Some(end) = self.next_leg(k, start, &mut flight)? {
+                break end;
+            }
+        };
+        self.finish_phase(k, start, &flight, end);
+        Ok((flight.t, self.scaling.to_state(&flight.y), end))
+    }
+
+    /// Phase `k` entered at (`t`, `state`): staged, turned, held on the pad, its schedule
+    /// and pitch-over set, its first mode chosen.
+    fn begin_phase(
+        &mut self,
+        k: usize,
+        t: f64,
+        state: State,
+    ) -> Result<PhaseFlight, Box<SimError>> {
+        let phase = &self.sc.phases[k];
+        let start = t;
+        let state = self.stage(k, t, state)?;
+        let state = enter(phase, state).map_err(|r| self.fail(&phase.name, t, state, r))?;
+        let (t, state) = self.hold_on_pad(k, t, state)?;
+        let y = self.scaling.to_vector(&state);
+        self.schedule = phase.guidance.schedule().map(|schedule| PhaseSchedule {
+            schedule,
+            phase_start_s: start,
+        });
+        let pitching = phase
+            .pitch_over
+            .filter(|p| (p.to_rad - state.flight_path_angle_rad).abs() > PITCH_OVER_DONE_RAD)
+            .map(|p| (p, pitch_over::turn_mode(&p, state.flight_path_angle_rad)));
+        let mode = self.initial_mode(k, (t, &y), pitching);
+        Ok(PhaseFlight {
+            t,
+            y,
+            mode,
+            pitching,
+            step_hint: None,
+            log: PhaseLog::default(),
+        })
+    }
+
+    /// Fly one leg of phase `k` (started at `start`), record it, and handle why it stopped;
+    /// returns the phase's end if the leg ended the phase.
+    fn next_leg(
+        &mut self,
+        k: usize,
+        start: f64,
+        flight: &mut PhaseFlight,
+    ) -> Result<Option<PhaseEnd>, Box<SimError>> {
+        let phase = &self.sc.phases[k];
+        let dynamics = self.dynamics(flight.mode, flight.t);
+        let (t_stop, timed) = next_timed_stop(self.engine, phase, start, flight.t);
+        let switches = match flight.pitching {
+            Some((pitch_over, turn)) => pitch_over::switches(&pitch_over, turn, flight.mode),
+            None => guidance::switches(&phase.guidance, flight.mode),
+        };
+        let watch = watch_list(phase, &switches, &dynamics);
+        let from = (flight.t, flight.y);
+        let (leg, stop, location) =
+            self.fly_leg(phase, &dynamics, from, (t_stop, flight.step_hint), &watch)?;
+        flight.step_hint = leg.step_hint().or(flight.step_hint);
+        flight.log.stats.add(leg.stats);
+        flight.log.location_stats.add(location);
+        self.check_storage(phase, from, &leg)?;
+        let located = match &stop {
+            LegStop::Located(found, _) => Some((found.time_s, found.state)),
+            _ => None,
+        };
+        self.locate_extrema(k, &leg, located, &dynamics)?;
+        self.dense_output(k, &leg, located, &dynamics)?;
+        let end_sample = self.record_leg(k, &leg, &stop, t_stop, &dynamics, flight);
+        match (stop, end_sample) {
+            (LegStop::Reached, Some(sample)) => {
+                self.timed_end(k, timed, &dynamics, (sample, &flight.y))
+            }
+            (LegStop::Located(_, role), Some(sample)) => self.on_located(k, role, sample, flight),
+            _ => Ok(None),
+        }
+    }
+
+    /// Refuse a leg that would store more than [`MAX_STORED_STEPS`] steps in the run.
+    fn check_storage(
+        &self,
+        phase: &Phase,
+        (t, y): (f64, StateVector),
+        leg: &Leg,
+    ) -> Result<(), Box<SimError>> {
+        if self.traj.samples.len() as u64 + leg.states.len() as u64 <= MAX_STORED_STEPS {
+            return Ok(());
+        }
+        Err(self.fail(
+            &phase.name,
+            t,
+            self.scaling.to_state(&y),
+            format!(
+                "the run would store more than {MAX_STORED_STEPS} steps (memory and \
+                 trajectory.csv grow with each): shorten the flight, raise \
+                 solver.max_step, or loosen solver.rtol"
+            ),
+        ))
+    }
+
+    /// Record the leg's accepted steps and move `flight` to where the next leg starts: the
+    /// leg's end time (`Reached`), the located event (`Located`; the step past it is not
+    /// part of the flight), or the last step (`Unconfirmed`). Returns the sample recorded at
+    /// a reached time or a located event.
+    fn record_leg(
+        &mut self,
+        k: usize,
+        leg: &Leg,
+        stop: &LegStop,
+        t_stop: f64,
+        dynamics: &Dynamics<'_>,
+        flight: &mut PhaseFlight,
+    ) -> Option<Sample> {
+        let n = leg.states.len();
+        let last = leg.states.last().copied().unwrap_or(flight.y);
+        let end = match stop {
+            LegStop::Unconfirmed => {
+                self.record_steps(leg, n, k, dynamics);
+                (flight.t, flight.y) = (leg.times[n - 1], last);
+                return None;
+            }
+            LegStop::Reached => (t_stop, last),
+            LegStop::Located(found, _) => (found.time_s, found.state),
+        };
+        self.record_steps(leg, n.saturating_sub(1), k, dynamics);
+        (flight.t, flight.y) = end;
+        let sample = Sample::observe(end.0, k, &end.1, dynamics);
+        self.push_sample(sample);
+        Some(sample)
+    }
+
+    /// Handle a located crossing of a watched function with `role`, recorded at `sample`:
+    /// a guidance mode change, a notice, or the phase's end.
+    fn on_located(
+        &mut self,
+        k: usize,
+        role: Role,
+        sample: Sample,
+        flight: &mut PhaseFlight,
+    ) -> Result<Option<PhaseEnd>, Box<SimError>> {
+        let (t, y) = (flight.t, flight.y);
+        let end = match role {
+            Role::Breakpoint => None,
+            Role::Switch(switch) => {
+                if switch.to == ToMode::PhaseLaw {
+                    flight.pitching = None;
+                }
+                flight.mode = self.switch_mode(k, &switch, (t, &y), &mut flight.log)?;
+                let sample = Sample::observe(t, k, &y, &self.dynamics(flight.mode, t));
+                self.push_phase_event(k, switch.event, sample);
+                None
+            }
+            Role::Notice(event) => {
+                self.notice(k, event, sample);
+                None
+            }
+            Role::End(condition) => Some(PhaseEnd::Condition(condition)),
+            Role::Ground => Some(PhaseEnd::Ground),
+        };
+        if let Some(end) = end {
+            self.push_end_event(k, end, sample);
+        }
+        Ok(end)
+    }
+
+    /// Phase `k`'s record (and a warning for a pitch-over it did not finish).
+    fn finish_phase(&mut self, k: usize, start: f64, flight: &PhaseFlight, end: PhaseEnd) {
+        let phase = &self.sc.phases[k];
+        if let Some((pitch_over, _)) = flight.pitching {
+            self.traj.warnings.push(format!(
+                "phase '{}' ended at t = {:.3} s before its pitch_over reached {} deg (theta \
+                 is {:.3} deg): the turn is too slow for the phase (a higher rate or load \
+                 factor, or a longer phase)",
+                phase.name,
+                flight.t,
+                pitch_over.to_rad.to_degrees(),
+                self.scaling.to_state(&flight.y).flight_path_angle_rad.to_degrees()
+            ));
+        }
+        self.traj.phases.push(PhaseRecord {
+            name: phase.name.clone(),
+            guidance: phase.guidance.name(),
+            start_s: start,
+            end_s: flight.t,
+            end_reason: end,
+            stats: flight.log.stats,
+            event_location_stats: flight.log.location_stats,
+        });
+    }
+}
