@@ -4,7 +4,7 @@
 
 use std::hint::black_box;
 use std::path::Path;
-use wingrange::aero::FlightCondition;
+use wingrange::aero::{AeroModel, Evaluation, FlightCondition};
 use wingrange::atmosphere::us1976;
 use wingrange::scenario::load;
 use wingrange::sim::simulate;
@@ -23,10 +23,29 @@ fn us1976_above_86_km() -> f64 {
     us1976(black_box(234_567.0)).density_kg_m3
 }
 
-#[divan::bench(sample_size = 10_000)]
-fn build_up_coefficients(bencher: divan::Bencher) {
-    let vehicle = wingrange::scenario::load_vehicle(Path::new("scenarios/vehicles/config-a.yaml"))
-        .unwrap_or_else(|e| panic!("{e}"));
+/// The evaluations of the build-up compared: every component model, or the vehicle's table.
+const EVALUATIONS: [Evaluation; 2] = [Evaluation::Exact, Evaluation::Tabulated];
+
+/// `aerodynamics` evaluated as `evaluation` asks (if it is a build-up).
+fn evaluated(aerodynamics: &mut wingrange::aero::Aerodynamics, evaluation: Evaluation) {
+    if let AeroModel::BuildUp(b) = &mut aerodynamics.model {
+        b.evaluation = evaluation;
+    }
+}
+
+/// The scenario in `file`, its vehicle's build-up evaluated as `evaluation` asks.
+fn scenario(file: &str, evaluation: Evaluation) -> wingrange::scenario::Scenario {
+    let mut sc = load(Path::new(file)).unwrap_or_else(|e| panic!("{e}"));
+    evaluated(&mut sc.vehicle.aerodynamics, evaluation);
+    sc
+}
+
+#[divan::bench(sample_size = 10_000, args = EVALUATIONS)]
+fn build_up_coefficients(bencher: divan::Bencher, evaluation: Evaluation) {
+    let mut vehicle =
+        wingrange::scenario::load_vehicle(Path::new("scenarios/vehicles/config-a.yaml"))
+            .unwrap_or_else(|e| panic!("{e}"));
+    evaluated(&mut vehicle.aerodynamics, evaluation);
     let condition = FlightCondition {
         mach: 3.3,
         alpha_rad: 0.1,
@@ -36,10 +55,9 @@ fn build_up_coefficients(bencher: divan::Bencher) {
     bencher.bench_local(|| vehicle.aerodynamics.coefficients(black_box(&condition)));
 }
 
-#[divan::bench(sample_count = 20)]
-fn vertical_trajectory_a_case_iii(bencher: divan::Bencher) {
-    let sc = load(Path::new("scenarios/thesis/vertical-a-case-iii.yaml"))
-        .unwrap_or_else(|e| panic!("{e}"));
+#[divan::bench(sample_count = 20, args = EVALUATIONS)]
+fn vertical_trajectory_a_case_iii(bencher: divan::Bencher, evaluation: Evaluation) {
+    let sc = scenario("scenarios/thesis/vertical-a-case-iii.yaml", evaluation);
     bencher.bench_local(|| simulate(black_box(&sc)).map(|t| t.samples.len()));
 }
 
@@ -49,10 +67,9 @@ fn load_scenario_with_build_up() {
     black_box(sc.is_ok());
 }
 
-#[divan::bench(sample_count = 20)]
-fn horizontal_trajectory_a_case_i(bencher: divan::Bencher) {
-    let sc = load(Path::new("scenarios/thesis/horizontal-a-case-i.yaml"))
-        .unwrap_or_else(|e| panic!("{e}"));
+#[divan::bench(sample_count = 20, args = EVALUATIONS)]
+fn horizontal_trajectory_a_case_i(bencher: divan::Bencher, evaluation: Evaluation) {
+    let sc = scenario("scenarios/thesis/horizontal-a-case-i.yaml", evaluation);
     bencher.bench_local(|| simulate(black_box(&sc)).map(|t| t.samples.len()));
 }
 

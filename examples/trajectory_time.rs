@@ -1,10 +1,12 @@
 //! Compute-only time of one trajectory: `cargo run --release --example trajectory_time --
 //! <scenario.yaml> [repeats]` loads the scenario once, simulates it `repeats` times (default
 //! 201) and prints, as JSON, the median wall time per trajectory in seconds and the RHS
-//! evaluations of one trajectory. Used by `bench/peer/peer.py`.
+//! evaluations of one trajectory. Used by `bench/peer/peer.py`. A third argument `tabulated`
+//! evaluates the vehicle's build-up from its table (`build_up: { evaluation: tabulated }`).
 
 use std::path::Path;
 use std::time::Instant;
+use wingrange::aero::{AeroModel, Evaluation};
 use wingrange::scenario::load;
 use wingrange::sim::simulate;
 
@@ -14,7 +16,12 @@ fn main() {
         .get(1)
         .expect("usage: trajectory_time <scenario.yaml> [repeats]");
     let repeats: usize = args.get(2).map_or(201, |r| r.parse().expect("repeats"));
-    let sc = load(Path::new(file)).unwrap_or_else(|e| panic!("{e}"));
+    let mut sc = load(Path::new(file)).unwrap_or_else(|e| panic!("{e}"));
+    if args.get(3).is_some_and(|a| a == "tabulated")
+        && let AeroModel::BuildUp(b) = &mut sc.vehicle.aerodynamics.model
+    {
+        b.evaluation = Evaluation::Tabulated;
+    }
     let mut times = Vec::with_capacity(repeats);
     let mut samples = 0;
     for _ in 0..repeats {

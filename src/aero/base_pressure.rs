@@ -187,6 +187,22 @@ impl BaseCorrelation {
         }
     }
 
+    /// The Mach numbers at which the correlation is not smooth (C1 or C0 there): its joins,
+    /// data points and caps, for [`crate::aero::buildup_table`]'s nodes.
+    pub fn kinks(self) -> Vec<f64> {
+        let mut kinks = vec![SUBSONIC_END_MACH];
+        match self {
+            Self::Love1957 => {
+                kinks.push(SUPERSONIC_START_MACH);
+                kinks.extend(LOVE_1957.iter().map(|p| p.0));
+            }
+            Self::McCoy1981 => kinks.push(SUPERSONIC_START_MACH),
+            // Where -0.25/M meets the vacuum limit -2/(gamma M^2).
+            Self::Fleeman2001 => kinks.push(2.0 / (0.25 * GAMMA_AIR)),
+        }
+        kinks
+    }
+
     /// Short name for reports.
     pub fn name(self) -> &'static str {
         match self {

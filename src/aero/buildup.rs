@@ -24,6 +24,7 @@
 //! area"), or a Reynolds-number-dependent C_f when the vehicle asks for it.
 
 use super::base_pressure::{BaseCorrelation, base_pressure_coefficient};
+use super::buildup_table::{BuildUpTable, MachTerms};
 use super::{conical, friction, smooth};
 use crate::atmosphere::Ambient;
 use crate::geometry::{Geometry, Surface};
@@ -191,6 +192,41 @@ pub struct BuildUpOptions {
     pub nose: NoseWave,
     /// See [`BuildUp::induced_factor`].
     pub induced_factor: f64,
+    /// See [`BuildUp::evaluation`].
+    pub evaluation: Evaluation,
+}
+
+/// How the right-hand side evaluates the build-up.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Evaluation {
+    /// Every component model at every call (the reference).
+    #[default]
+    Exact,
+    /// From the vehicle's [`BuildUpTable`], built on first use (C1 in Mach, the incidence
+    /// exact; its measured error is in docs/models.md).
+    Tabulated,
+}
+
+/// A vehicle's table, built on first use and shared by every copy of the build-up (a cache,
+/// so it takes no part in comparisons and prints as its state only).
+#[derive(Clone, Default)]
+pub struct LazyTable(OnceLock<Arc<BuildUpTable>>);
+
+impl std::fmt::Debug for LazyTable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let state = if self.0.get().is_some() {
+            "built"
+        } else {
+            "not built"
+        };
+        write!(f, "LazyTable({state})")
+    }
+}
+
+impl PartialEq for LazyTable {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// k in C_Di = k alpha^2 / beta by linear theory (Ref. 12's 4 alpha^2 / m).
@@ -198,6 +234,27 @@ pub const LINEAR_THEORY_INDUCED_FACTOR: f64 = 4.0;
 /// k that the thesis's printed 0.0122 per deg^2 amounts to: 0.0122 (180/pi)^2 = 40.05
 /// (ten times linear theory; see docs/models.md).
 pub const THESIS_PRINTED_INDUCED_FACTOR: f64 = 0.0122 * (180.0 / PI) * (180.0 / PI);
+
+/// The table of `b`, from the process-wide cache or built now.
+fn shared_table(b: &BuildUp) -> Arc<BuildUpTable> {
+    type Cache = Mutex<BTreeMap<String, Arc<BuildUpTable>>>;
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    // Every parameter the build-up's values depend on (f64s print exactly: shortest
+    // round-trip); the nose series follows from the geometry and the nose model.
+    let key = format!(
+        "{:?} {:?} {:?} {:?} {:?}",
+        b.geometry, b.friction, b.base, b.nose, b.induced_factor
+    );
+    let cache = CACHE.get_or_init(|| Mutex::new(BTreeMap::new()));
+    if let Some(found) = cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
+        return found;
+    }
+    let table = Arc::new(BuildUpTable::new(b));
+    if let Ok(mut c) = cache.lock() {
+        c.insert(key, Arc::clone(&table));
+    }
+    table
+}
 
 /// Mach grid of the precomputed nose wave drag (the conical solution costs about 1 ms).
 const NOSE_GRID_START: f64 = SUPERSONIC_LIMIT - 0.02;
@@ -288,6 +345,10 @@ pub struct BuildUp {
     /// Induced-drag factor k in C_Di = k alpha^2 / beta (on wing area, alpha in rad): 4 by
     /// linear theory; 40.05 reproduces the thesis's printed 0.0122 per deg^2.
     pub induced_factor: f64,
+    /// Exact component models, or the vehicle's table ([`Self::coefficients`]).
+    pub evaluation: Evaluation,
+    /// The table, when [`Evaluation::Tabulated`] asked for it.
+    pub table: LazyTable,
 }
 
 impl BuildUp {
@@ -300,7 +361,70 @@ impl BuildUp {
             base: options.base,
             nose: options.nose,
             induced_factor: options.induced_factor,
+            evaluation: options.evaluation,
+            table: LazyTable::default(),
         })
+    }
+
+    /// (C_D, C_L) on d^2 at `c`, as [`Self::evaluation`] asks: the component models, or
+    /// the table (the exact models above its Mach range).
+    pub fn coefficients(&self, c: &FlightCondition) -> (f64, f64) {
+        if let Some(found) = self.tabulated().and_then(|t| t.coefficients(self, c)) {
+            return found;
+        }
+        (self.drag(c).total(), self.lift(c.mach, c.alpha_rad))
+    }
+
+    /// The vehicle's table if it is evaluated from one, built on first use (once per
+    /// process for each distinct build-up: a process-wide cache keyed by the build-up's
+    /// parameters, so that the members of a study share it).
+    pub fn tabulated(&self) -> Option<&BuildUpTable> {
+        if self.evaluation != Evaluation::Tabulated {
+            return None;
+        }
+        Some(self.table.0.get_or_init(|| shared_table(self)))
+    }
+
+    /// C_D0, K and Lambda at `mach` from the component models ([`BuildUpTable`]'s
+    /// functions); C_D0 without the skin friction when it depends on the Reynolds number.
+    pub fn mach_terms(&self, mach: f64) -> MachTerms {
+        let zero = self.drag(&FlightCondition::sea_level(mach, 0.0));
+        let friction = zero.body_friction + zero.wing_friction + zero.tail_friction;
+        let others = zero.nose_wave + zero.base + zero.wing_wave + zero.tail_wave;
+        let unit = self.drag(&FlightCondition::sea_level(mach, 1.0));
+        MachTerms {
+            zero_lift: if self.friction_depends_on_reynolds() {
+                others
+            } else {
+                others + friction
+            },
+            induced_per_alpha2: unit.wing_induced,
+            lift_per_alpha: self.lift(mach, 1.0),
+        }
+    }
+
+    /// True when the skin friction depends on the Reynolds number (and so on altitude).
+    pub fn friction_depends_on_reynolds(&self) -> bool {
+        matches!(self.friction, SkinFriction::VanDriestII)
+    }
+
+    /// The skin-friction drag of body, wing and tail at `c`, on d^2.
+    pub fn friction_drag(&self, c: &FlightCondition) -> f64 {
+        let g = &self.geometry;
+        let surface = |s: &Option<Surface>| s.as_ref().map_or(0.0, |s| self.surface_friction(s, c));
+        self.friction_coefficient(c, g.body.length_m) * g.body.wetted_area_m2() / self.d2()
+            + surface(&g.wing)
+            + surface(&g.tail)
+    }
+
+    /// The Mach numbers at which the build-up is not smooth (C1 at most): the transonic
+    /// bridge's ends, the base pressure correlation's, and the nose wave-drag series' grid.
+    pub fn kinks(&self) -> Vec<f64> {
+        let mut kinks = vec![SUBSONIC_LIMIT, SUPERSONIC_LIMIT];
+        kinks.extend(self.base.kinks());
+        let s = &self.nose_wave;
+        kinks.extend((0..s.values.len()).map(|i| s.start + s.step * i as f64));
+        kinks
     }
 
     /// Each component model with its source, for reports.
@@ -336,11 +460,16 @@ impl BuildUp {
         }
     }
 
+    /// A surface's skin-friction drag on d^2 (C_f at its mean chord, on planform area).
+    fn surface_friction(&self, s: &Surface, c: &FlightCondition) -> f64 {
+        let mean_chord = 0.5 * (s.root_chord_m + s.tip_chord_m());
+        self.friction_coefficient(c, mean_chord) * (s.area_m2 / self.d2())
+    }
+
     /// Friction plus wave (supersonic) or form (subsonic) drag of a surface, on d^2.
     fn surface_terms(&self, s: &Surface, c: &FlightCondition) -> (f64, f64) {
-        let mean_chord = 0.5 * (s.root_chord_m + s.tip_chord_m());
         let to_d2 = s.area_m2 / self.d2();
-        let friction = self.friction_coefficient(c, mean_chord) * to_d2;
+        let friction = self.surface_friction(s, c);
         let factor = wave_drag_factor(s.thickness_ratio);
         let wave = bridged(c.mach, |_| SUBSONIC_FORM_DRAG, |m| factor / beta(m)) * to_d2;
         (friction, wave)

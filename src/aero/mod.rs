@@ -5,13 +5,15 @@
 
 pub mod base_pressure;
 pub mod buildup;
+pub mod buildup_table;
 pub mod conical;
 pub mod friction;
 mod nose_table;
 pub mod smooth;
 mod table;
 
-pub use buildup::{BuildUp, FlightCondition};
+pub use buildup::{BuildUp, Evaluation, FlightCondition};
+pub use buildup_table::BuildUpTable;
 pub use table::CoefficientTable;
 
 /// How closely [`Aerodynamics::incidence_for_lift`] solves for the incidence, rad.
@@ -46,7 +48,7 @@ impl Aerodynamics {
                 let cl = lift.as_ref().map_or(0.0, |t| t.value(c.mach, c.alpha_rad));
                 (cd, cl)
             }
-            AeroModel::BuildUp(b) => (b.drag(c).total(), b.lift(c.mach, c.alpha_rad)),
+            AeroModel::BuildUp(b) => b.coefficients(c),
         }
     }
 
@@ -54,7 +56,12 @@ impl Aerodynamics {
     /// ignored), searched in [-`limit`, `limit`]. C_L is taken to increase with incidence (the
     /// build-up's is linear, Section V, so the first secant step is exact; a table's is
     /// piecewise linear). `None` when no incidence in the range gives `cl`.
+    /// A tabulated build-up solves it in closed form: alpha = C_L / Lambda(M).
     pub fn incidence_for_lift(&self, c: &FlightCondition, cl: f64, limit: f64) -> Option<f64> {
+        if let Some(t) = self.table_terms(c).filter(|t| t.lift_per_alpha > 0.0) {
+            let alpha = cl / t.lift_per_alpha;
+            return (alpha.abs() <= limit).then_some(alpha);
+        }
         let gap = |alpha_rad: f64| self.coefficients(&FlightCondition { alpha_rad, ..*c }).1 - cl;
         let at_zero = gap(0.0);
         let (lo, hi) = if at_zero <= 0.0 {
@@ -66,6 +73,15 @@ impl Aerodynamics {
             return None;
         }
         crate::numeric::illinois(gap, (lo, hi), INCIDENCE_TOLERANCE_RAD)
+    }
+
+    /// The tabulated build-up's Mach terms at `c`, when the model is one and `c` is inside
+    /// its table.
+    fn table_terms(&self, c: &FlightCondition) -> Option<buildup_table::MachTerms> {
+        match &self.model {
+            AeroModel::BuildUp(b) => b.tabulated()?.terms(c.mach),
+            AeroModel::Tables { .. } => None,
+        }
     }
 
     /// True when the model is valid at the flight condition (tables: inside their range).
@@ -92,9 +108,22 @@ impl Aerodynamics {
 
     /// The incidence of maximum L/D at `c` without the alpha_max limit (Section V's
     /// C_D0 = C_Di); `None` for tables or where there is no induced drag (subsonic).
+    /// A tabulated build-up gives sqrt(C_D0 / K) from its table.
     pub fn alpha_for_max_lift_to_drag_unlimited(&self, c: &FlightCondition) -> Option<f64> {
         match &self.model {
-            AeroModel::BuildUp(b) => b.alpha_for_max_lift_to_drag_unlimited(c),
+            AeroModel::BuildUp(b) => match (b.tabulated(), self.table_terms(c)) {
+                (Some(table), Some(t)) => {
+                    let friction = if table.friction_exact {
+                        b.friction_drag(c)
+                    } else {
+                        0.0
+                    };
+                    let k = t.induced_per_alpha2;
+                    (b.geometry.wing.is_some() && k > 0.0)
+                        .then(|| ((t.zero_lift + friction) / k).sqrt())
+                }
+                _ => b.alpha_for_max_lift_to_drag_unlimited(c),
+            },
             AeroModel::Tables { .. } => None,
         }
     }

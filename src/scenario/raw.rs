@@ -302,6 +302,21 @@ pub struct BuildUpFile {
     /// Induced-drag coefficient; default linear theory.
     #[serde(default)]
     pub induced_drag: InducedChoice,
+    /// How a run evaluates the build-up: `exact` (default; every component model at every
+    /// step) or `tabulated` (a C1 table in Mach built once per vehicle, the incidence exact;
+    /// faster, within the error stated in docs/models.md).
+    #[serde(default)]
+    pub evaluation: EvaluationChoice,
+}
+
+#[derive(Debug, Default, Clone, Copy, Deserialize, JsonSchema, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum EvaluationChoice {
+    /// Every component model at every call.
+    #[default]
+    Exact,
+    /// A table in Mach number built once per vehicle (C1 cubic Hermite).
+    Tabulated,
 }
 
 #[derive(Debug, Default, Clone, Copy, Deserialize, JsonSchema, PartialEq)]

@@ -8,7 +8,7 @@ use crate::aero::buildup::{
     THESIS_PRINTED_INDUCED_FACTOR,
 };
 use crate::aero::friction::THESIS_SKIN_FRICTION;
-use crate::aero::{AeroModel, Aerodynamics, BuildUp, CoefficientTable};
+use crate::aero::{AeroModel, Aerodynamics, BuildUp, CoefficientTable, Evaluation};
 use crate::geometry::{Body, Geometry, Surface};
 use crate::scenario::model::Vehicle;
 use crate::scenario::raw;
@@ -200,6 +200,10 @@ fn build_aerodynamics(
             induced_factor: match b.value.induced_drag {
                 raw::InducedChoice::LinearTheory => LINEAR_THEORY_INDUCED_FACTOR,
                 raw::InducedChoice::ThesisPrinted => THESIS_PRINTED_INDUCED_FACTOR,
+            },
+            evaluation: match b.value.evaluation {
+                raw::EvaluationChoice::Exact => Evaluation::Exact,
+                raw::EvaluationChoice::Tabulated => Evaluation::Tabulated,
             },
         };
         return match BuildUp::new(*g, &options) {

@@ -217,7 +217,10 @@ impl Runner<'_> {
                 phase.name,
                 flight.t,
                 pitch_over.to_rad.to_degrees(),
-                self.scaling.to_state(&flight.y).flight_path_angle_rad.to_degrees()
+                self.scaling
+                    .to_state(&flight.y)
+                    .flight_path_angle_rad
+                    .to_degrees()
             ));
         }
         self.traj.phases.push(PhaseRecord {
