@@ -55,6 +55,17 @@ fn build_up_coefficients(bencher: divan::Bencher, evaluation: Evaluation) {
     bencher.bench_local(|| vehicle.aerodynamics.coefficients(black_box(&condition)));
 }
 
+/// The one-off cost of a vehicle's table (`build_up: { evaluation: tabulated }`).
+#[divan::bench(sample_count = 20)]
+fn build_up_table_build(bencher: divan::Bencher) {
+    let vehicle = wingrange::scenario::load_vehicle(Path::new("scenarios/vehicles/config-a.yaml"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let AeroModel::BuildUp(b) = &vehicle.aerodynamics.model else {
+        panic!("configuration A has a build-up");
+    };
+    bencher.bench_local(|| wingrange::aero::BuildUpTable::new(black_box(b)).cells());
+}
+
 #[divan::bench(sample_count = 20, args = EVALUATIONS)]
 fn vertical_trajectory_a_case_iii(bencher: divan::Bencher, evaluation: Evaluation) {
     let sc = scenario("scenarios/thesis/vertical-a-case-iii.yaml", evaluation);
