@@ -1,8 +1,10 @@
 //! Compute-only time of one trajectory: `cargo run --release --example trajectory_time --
-//! <scenario.yaml> [repeats]` loads the scenario once, simulates it `repeats` times (default
-//! 201) and prints, as JSON, the median wall time per trajectory in seconds and the RHS
-//! evaluations of one trajectory. Used by `bench/peer/peer.py`. A third argument `tabulated`
-//! evaluates the vehicle's build-up from its table (`build_up: { evaluation: tabulated }`).
+//! <scenario.yaml> [repeats] [exact|tabulated] [tolerance]` loads the scenario once,
+//! simulates it `repeats` times (default 201) and prints, as JSON, the median wall time per
+//! trajectory in seconds, the RHS evaluations of one trajectory (integration and event
+//! location), its stored samples, and the last sample's time, range and altitude. Used by
+//! `bench/peer/peer.py`. `tabulated` evaluates the vehicle's build-up from its table
+//! (`build_up: { evaluation: tabulated }`); a tolerance sets the solver's rtol and atol.
 
 use std::path::Path;
 use std::time::Instant;
@@ -22,17 +24,33 @@ fn main() {
     {
         b.evaluation = Evaluation::Tabulated;
     }
+    if let Some(tolerance) = args.get(4) {
+        sc.solver.rtol = tolerance.parse().expect("tolerance");
+        sc.solver.atol = sc.solver.rtol;
+    }
     let mut times = Vec::with_capacity(repeats);
-    let mut samples = 0;
+    let mut last = None;
     for _ in 0..repeats {
         let t0 = Instant::now();
         let t = simulate(std::hint::black_box(&sc)).unwrap_or_else(|e| panic!("{e}"));
         times.push(t0.elapsed().as_secs_f64());
-        samples = std::hint::black_box(t.samples.len());
+        last = Some(std::hint::black_box(t));
     }
     times.sort_by(f64::total_cmp);
+    let t = last.expect("at least one repeat");
+    let rhs: u64 = t
+        .phases
+        .iter()
+        .map(|p| p.stats.rhs_evaluations + p.event_location_stats.rhs_evaluations)
+        .sum();
+    let end = t.samples.last().expect("a sample");
     println!(
-        "{{\"median_s\": {:e}, \"repeats\": {repeats}, \"samples\": {samples}}}",
-        times[repeats / 2]
+        "{{\"median_s\": {:e}, \"repeats\": {repeats}, \"samples\": {}, \"rhs\": {rhs}, \
+         \"end_time_s\": {:.12e}, \"end_range_m\": {:.12e}, \"end_altitude_m\": {:.12e}}}",
+        times[repeats / 2],
+        t.samples.len(),
+        end.time_s,
+        end.state.range_m,
+        end.state.altitude_m
     );
 }

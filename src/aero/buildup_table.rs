@@ -194,18 +194,15 @@ mod tests {
     }
 
     #[test]
-    fn a_cubic_is_reproduced_and_the_slopes_match_across_a_node() {
+    fn a_cubic_is_reproduced_on_a_cell() {
         let f = |m: f64| [m * m * m - 2.0 * m, 3.0, 0.5 * m * m];
         let c = cell(&f, 1.0, 1.5);
         for s in [0.0, 0.3, 0.77, 1.0] {
             let m = 1.0 + 0.5 * s;
-            for k in 0..3 {
-                let p = c[k][0] + s * (c[k][1] + s * (c[k][2] + s * c[k][3]));
-                assert!(
-                    (p - f(m)[k]).abs() < 1e-9,
-                    "k {k} s {s}: {p} vs {}",
-                    f(m)[k]
-                );
+            for (k, c) in c.iter().enumerate() {
+                let p = c[0] + s * (c[1] + s * (c[2] + s * c[3]));
+                let want = f(m)[k];
+                assert!((p - want).abs() < 1e-9, "k {k} s {s}: {p} vs {want}");
             }
         }
     }
