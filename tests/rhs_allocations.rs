@@ -1,12 +1,13 @@
 //! The right-hand side allocates nothing: a counting global allocator counts the heap
 //! allocations made on this test's thread while the equations of motion are evaluated, for
 //! every guidance mode, with and without a burning segment, on the thesis's build-up and
-//! tabulated vehicles, across the speed range and both parts of the U.S. 1976 atmosphere
+//! tabulated vehicles (the build-up evaluated exactly and from its table), across the speed range and both parts of the U.S. 1976 atmosphere
 //! (issue 13: a study runs millions of these calls).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::path::Path;
+use wingrange::aero::{AeroModel, Evaluation};
 use wingrange::guidance::Mode;
 use wingrange::scenario::{Scenario, Schedule, ScheduleAxis, load};
 use wingrange::sim::State;
@@ -158,13 +159,19 @@ fn the_right_hand_side_makes_no_heap_allocation() {
         "scenarios/thesis/horizontal-a-case-i.yaml",
         "bench/peer/dropped-sphere.yaml",
     ] {
-        let sc = scenario(file);
-        let (evaluations, allocations) = evaluate_everywhere(&sc);
-        assert!(evaluations >= 400, "{file}: only {evaluations} evaluations");
-        assert_eq!(
-            allocations, 0,
-            "{file}: {allocations} heap allocations in {evaluations} right-hand-side calls"
-        );
+        for evaluation in [Evaluation::Exact, Evaluation::Tabulated] {
+            let mut sc = scenario(file);
+            if let AeroModel::BuildUp(b) = &mut sc.vehicle.aerodynamics.model {
+                b.evaluation = evaluation;
+            }
+            let (evaluations, allocations) = evaluate_everywhere(&sc);
+            assert!(evaluations >= 400, "{file}: only {evaluations} evaluations");
+            assert_eq!(
+                allocations, 0,
+                "{file} ({evaluation:?}): {allocations} heap allocations in {evaluations} \
+                 right-hand-side calls"
+            );
+        }
     }
 }
 
