@@ -8,7 +8,7 @@ use crate::aero::buildup::{
     THESIS_PRINTED_INDUCED_FACTOR,
 };
 use crate::aero::friction::THESIS_SKIN_FRICTION;
-use crate::aero::{AeroModel, Aerodynamics, BuildUp, CoefficientTable};
+use crate::aero::{AeroModel, Aerodynamics, BuildUp, CoefficientTable, Evaluation};
 use crate::geometry::{Body, Geometry, Surface};
 use crate::scenario::model::Vehicle;
 use crate::scenario::raw;
@@ -262,6 +262,10 @@ fn build_up_options(b: &raw::BuildUpFile) -> BuildUpOptions {
         induced_factor: match b.induced_drag {
             raw::InducedChoice::LinearTheory => LINEAR_THEORY_INDUCED_FACTOR,
             raw::InducedChoice::ThesisPrinted => THESIS_PRINTED_INDUCED_FACTOR,
+        },
+        evaluation: match b.evaluation {
+            raw::EvaluationChoice::Exact => Evaluation::Exact,
+            raw::EvaluationChoice::Tabulated => Evaluation::Tabulated,
         },
     }
 }
