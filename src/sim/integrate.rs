@@ -189,6 +189,29 @@ impl Controller {
 /// bounded by `max_steps` instead.
 const NEVER_TEST_STIFFNESS: u32 = u32::MAX;
 
+/// The watched values at a leg's start as the watcher takes them ([`departing_value`]), and
+/// the right-hand-side evaluations that took (one, if a value lies on its root).
+fn start_values(
+    dynamics: &Dynamics<'_>,
+    (t0, y0): (f64, &StateVector),
+    events: &[&dyn EventFunction],
+) -> (Vec<f64>, u64) {
+    let mut f0 = None;
+    let mut evaluations = 0;
+    let mut derivative = || {
+        *f0.get_or_insert_with(|| {
+            evaluations += 1;
+            let mut f = StateVector::zeros();
+            dynamics.vector_derivative(t0, y0, &mut f);
+            f
+        })
+    };
+    let values = (events.iter())
+        .map(|e| departing_value(*e, (t0, y0), &mut derivative))
+        .collect();
+    (values, evaluations)
+}
+
 /// Integrate from (`t0`, `y0`) to `t1`, stopping after the first step where an event fires.
 /// `first_step` is the trial size of the first step (`None` lets the solver choose).
 pub fn integrate_leg(
@@ -200,21 +223,7 @@ pub fn integrate_leg(
     first_step: Option<f64>,
 ) -> Result<Leg, LegFailure> {
     let mut derivatives = EndDerivatives::default();
-    let mut start_rhs = 0;
-    let start: Vec<f64> = {
-        let mut f0 = None;
-        let mut derivative = || {
-            *f0.get_or_insert_with(|| {
-                start_rhs += 1;
-                let mut f = StateVector::zeros();
-                dynamics.vector_derivative(t0, &y0, &mut f);
-                f
-            })
-        };
-        (events.iter())
-            .map(|e| departing_value(*e, (t0, &y0), &mut derivative))
-            .collect()
-    };
+    let (start, start_rhs) = start_values(dynamics, (t0, &y0), events);
     let watcher = Watcher {
         dynamics,
         events,
