@@ -256,9 +256,13 @@ fn a_report_folder_always_describes_the_latest_run() {
     let json = summary("summary.json").unwrap_or_default();
     assert!(json.contains("\"status\": \"failed\""), "{json}");
     assert!(!json.contains("\"verdict\": \"pass\""), "{json}");
+    // The failed run's own trajectory, up to the failure at 1 s, not the previous one.
+    let csv = summary("trajectory.csv").unwrap_or_default();
+    let last_time =
+        (csv.lines().skip(1).last()).and_then(|row| row.split(',').next()?.parse::<f64>().ok());
     assert!(
-        summary("trajectory.csv").is_err(),
-        "the previous trajectory is still there"
+        csv.lines().count() > 2 && last_time.is_some_and(|t| t <= 1.0 + 1e-9),
+        "not the failed run's trajectory up to 1 s (last time {last_time:?}):\n{csv}"
     );
     assert!(
         reports.join(".notes.tmp-1").is_file(),

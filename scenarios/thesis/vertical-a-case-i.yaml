@@ -1,8 +1,8 @@
 # Section VIII: vertical trajectory, configuration A, thrust program Case I.
 #
-# Thrust varies with altitude (Section VI); drag from the vehicle's declared C_D(M) table,
-# which is PROVISIONAL until the Section IV build-up (issue 3) replaces it: see the vehicle
-# file. Launch from rest at sea level, vertical to apogee and on to impact.
+# Thrust varies with altitude (Section VI); drag from the thesis's build-up (Sections IV-V)
+# of the vehicle file's Table I geometry, at zero wing incidence. Launch from rest at sea
+# level, vertical to apogee and on to impact.
 #
 # The thesis states no summit for the vertical trajectories (Figs 22-23 did not survive); it
 # gives maximum ballistic ranges as twice the summit (Section VIII, "Cf. Ref. 4"), so the

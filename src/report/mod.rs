@@ -24,23 +24,26 @@ use crate::validate::CheckResult;
 use std::path::Path;
 
 /// Write the scenario's report folder `dir`, replacing whatever it held: `summary.json`, and
-/// `trajectory.csv` when the scenario flew. A run that failed gets a summary saying so (and no
-/// trajectory), so the folder never shows an earlier run's verdicts.
+/// `trajectory.csv` when the scenario flew. A run that failed gets a summary saying so, with
+/// the events recorded before the failure, and its trajectory up to the failing leg (no
+/// plots), so the folder never shows an earlier run's verdicts and there is still something
+/// to read and plot.
 pub fn write_scenario_report(
     dir: &Path,
     sc: &Scenario,
     run: Result<&Trajectory, &SimError>,
     checks: &[CheckResult],
 ) -> std::io::Result<()> {
-    let empty = Trajectory::default();
-    let summary = summary::summary_json(sc, run.unwrap_or(&empty), checks, run.err());
+    let flown = match run {
+        Ok(traj) => traj,
+        Err(e) => &e.partial,
+    };
+    let summary = summary::summary_json(sc, flown, checks, run.err());
     let mut json = serde_json::to_string_pretty(&summary).map_err(std::io::Error::other)?;
     json.push('\n');
-    let csv = match run {
-        // An audit-only scenario flies nothing: it has a summary but no trajectory.
-        Ok(traj) if !sc.phases.is_empty() => Some(csv::trajectory_csv(sc, traj)),
-        _ => None,
-    };
+    // An audit-only scenario flies nothing: it has a summary but no trajectory.
+    let csv = (!sc.phases.is_empty() && !flown.samples.is_empty())
+        .then(|| csv::trajectory_csv(sc, flown));
     let mut plots = Vec::new();
     if let (Ok(traj), Some(_)) = (run, &csv) {
         let caption = figures::scenario::caption(sc);

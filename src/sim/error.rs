@@ -1,6 +1,7 @@
 //! Numerical failures, each naming scenario, phase, time and the full state.
 
 use super::dynamics::State;
+use super::record::Trajectory;
 use crate::units::significant;
 use std::fmt;
 
@@ -11,6 +12,10 @@ pub struct SimError {
     pub time_s: f64,
     pub state: State,
     pub reason: String,
+    /// The run up to the failure: every sample, event and phase recorded before the leg that
+    /// failed (its own steps are lost with it), so a failed run still has a trajectory to
+    /// write and plot.
+    pub partial: Trajectory,
 }
 
 impl fmt::Display for SimError {

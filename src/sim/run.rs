@@ -201,6 +201,7 @@ impl<'a> Runner<'a> {
             time_s,
             state,
             reason,
+            partial: Trajectory::default(),
         })
     }
 
@@ -569,7 +570,10 @@ pub fn simulate(sc: &Scenario) -> Result<Trajectory, Box<SimError>> {
     let mut t = 0.0;
     for k in 0..sc.phases.len() {
         let end;
-        (t, state, end) = runner.fly_phase(k, t, state)?;
+        (t, state, end) = runner.fly_phase(k, t, state).map_err(|mut e| {
+            e.partial = std::mem::take(&mut runner.traj);
+            e
+        })?;
         if end.is_impact() && k + 1 < sc.phases.len() {
             let rest: Vec<&str> = sc.phases[k + 1..].iter().map(|p| p.name.as_str()).collect();
             runner.traj.warnings.push(format!(
