@@ -209,11 +209,47 @@ fn include<T: serde::de::DeserializeOwned>(
         IncludeOr::File(name) => match resolve(c, from, &name, field.referenced, path) {
             Some(target) => {
                 let text = edit(&target, yaml::read_text(&target)?)?;
-                Ok(Some((yaml::parse_str(&target, &text)?, target)))
+                match yaml::parse_str(&target, &text) {
+                    Ok(value) => Ok(Some((value, target))),
+                    Err(e) => Err(included_as(e, path, (from, field.referenced), &text)),
+                }
             }
             None => Ok(None),
         },
     }
+}
+
+/// `e`, the errors of a file included as the scenario's `role` (`vehicle`, `propulsion`)
+/// by the file `from` at `at`, each naming that file and role, and the kind of wingrange
+/// file it is when it reads as another (a propulsion file named as the vehicle).
+fn included_as(
+    mut e: InputError,
+    role: &str,
+    (from, at): (&Path, Location),
+    text: &str,
+) -> InputError {
+    let reads_as = |kind: &str| {
+        let here = Path::new("included");
+        match kind {
+            "vehicle" => yaml::parse_str::<raw::VehicleFile>(here, text).is_ok(),
+            "propulsion" => yaml::parse_str::<raw::PropulsionFile>(here, text).is_ok(),
+            _ => yaml::parse_str::<raw::ScenarioFile>(here, text).is_ok(),
+        }
+    };
+    let other = ["vehicle", "propulsion", "scenario"]
+        .into_iter()
+        .find(|kind| *kind != role && reads_as(kind))
+        .map(|kind| format!("; it reads as a {kind} file, not a {role} file"))
+        .unwrap_or_default();
+    for d in &mut e.diagnostics {
+        d.message.push_str(&format!(
+            " (this file is the `{role}` that {}:{}:{} includes{other})",
+            from.display(),
+            at.line(),
+            at.column()
+        ));
+    }
+    e
 }
 
 /// The built part of an included file, or `None` with its diagnostics moved to `errors`.
