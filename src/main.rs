@@ -251,26 +251,10 @@ fn run(
     if files.is_empty() {
         return run_studies(&studies, &options, reports, settings.jobs, shard);
     }
-    let scenarios = match suite::load_all_with(&files, &options, set) {
+    let scenarios = match load_judgeable(&files, &options, set) {
         Ok(s) => s,
-        Err(errors) => {
-            for e in errors {
-                say!("{e}");
-            }
-            return ExitCode::from(2);
-        }
+        Err(code) => return code,
     };
-    match suite::judgeable(&scenarios, &files) {
-        Ok(warnings) => {
-            for w in warnings {
-                say!("warning: {}", text::message(&w));
-            }
-        }
-        Err(e) => {
-            say!("error: {}", text::message(&e));
-            return ExitCode::from(2);
-        }
-    }
     let _lock = match claim_reports(reports) {
         Ok(lock) => lock,
         Err(code) => return code,
@@ -282,52 +266,7 @@ fn run(
     let mut run_failed = false;
     let outcomes = suite::run_files(scenarios, &files, settings.jobs);
     for outcome in &outcomes {
-        let sc = &outcome.scenario;
-        let name = text::escape_controls(&sc.name);
-        if outcome.reference {
-            // Flown as the base of a `relative_to` check only: its failure is the reason of
-            // that check's verdict; it has no report folder and its own checks are not run.
-            if let Err(e) = &outcome.run {
-                say!("error: {}", text::message(&e.to_string()));
-            }
-            continue;
-        }
-        match &outcome.run {
-            Ok(traj) => {
-                for w in &traj.warnings {
-                    say!("warning: {name}: {}", text::message(w));
-                }
-            }
-            Err(e) => {
-                say!("error: {}", text::message(&e.to_string()));
-                run_failed = true;
-            }
-        }
-        let dir = reports.join(&sc.name);
-        let run = outcome.run.as_ref().map_err(|e| &**e);
-        if let Err(e) = report::write_scenario_report(&dir, sc, run, &outcome.checks) {
-            say!(
-                "error: {name}: cannot write the report folder {}: {}",
-                dir.display(),
-                files::plain_io_error(&e)
-            );
-            tally.unwritten += 1;
-        }
-        for r in &outcome.checks {
-            out.line(&report::console::check_line(&sc.name, r));
-            tally.add(r.verdict);
-        }
-        if let Ok(traj) = &outcome.run {
-            for r in &sc.records {
-                let value = validate::record_value(r, traj);
-                out.line(&report::console::record_line(&sc.name, r, &value));
-            }
-            if settings.events && !sc.phases.is_empty() {
-                for line in report::console::events_table(&sc.name, traj) {
-                    out.line(&line);
-                }
-            }
-        }
+        run_failed |= report_outcome(outcome, reports, settings.events, &mut out, &mut tally);
     }
     if let After::FiguresAndPdf { scenarios } = after {
         match write_figures_and_pdf(reports, scenarios, &outcomes, &tally) {
@@ -368,6 +307,88 @@ fn run(
 
 /// The files that hold a `study:` block, loaded, and the other files; or the exit code of a
 /// bad study.
+/// The scenarios of `files` loaded (with `--set` overrides) and judgeable (each has a check
+/// or a record), or the exit code after printing why not; warnings are printed.
+fn load_judgeable(
+    files: &[PathBuf],
+    options: &scenario::LoadOptions,
+    set: &[Override],
+) -> Result<Vec<scenario::Scenario>, ExitCode> {
+    let scenarios = suite::load_all_with(files, options, set).map_err(|errors| {
+        for e in errors {
+            say!("{e}");
+        }
+        ExitCode::from(2)
+    })?;
+    match suite::judgeable(&scenarios, files) {
+        Ok(warnings) => {
+            for w in warnings {
+                say!("warning: {}", text::message(&w));
+            }
+            Ok(scenarios)
+        }
+        Err(e) => {
+            say!("error: {}", text::message(&e));
+            Err(ExitCode::from(2))
+        }
+    }
+}
+
+/// Print one scenario's warnings or run error, write its report folder, print its check and
+/// record lines (and its events table with `events`), counting the verdicts in `tally`.
+/// Returns whether its run failed.
+fn report_outcome(
+    outcome: &suite::Outcome,
+    reports: &Path,
+    events: bool,
+    out: &mut Printer<impl std::io::Write>,
+    tally: &mut Tally,
+) -> bool {
+    let sc = &outcome.scenario;
+    let name = text::escape_controls(&sc.name);
+    if outcome.reference {
+        // Flown as the base of a `relative_to` check only: its failure is the reason of
+        // that check's verdict; it has no report folder and its own checks are not run.
+        if let Err(e) = &outcome.run {
+            say!("error: {}", text::message(&e.to_string()));
+        }
+        return false;
+    }
+    match &outcome.run {
+        Ok(traj) => traj
+            .warnings
+            .iter()
+            .for_each(|w| say!("warning: {name}: {}", text::message(w))),
+        Err(e) => say!("error: {}", text::message(&e.to_string())),
+    }
+    let dir = reports.join(&sc.name);
+    let run = outcome.run.as_ref().map_err(|e| &**e);
+    if let Err(e) = report::write_scenario_report(&dir, sc, run, &outcome.checks) {
+        say!(
+            "error: {name}: cannot write the report folder {}: {}",
+            dir.display(),
+            files::plain_io_error(&e)
+        );
+        tally.unwritten += 1;
+    }
+    for r in &outcome.checks {
+        out.line(&report::console::check_line(&sc.name, r));
+        tally.add(r.verdict);
+    }
+    if let Ok(traj) = &outcome.run {
+        for r in &sc.records {
+            let value = validate::record_value(r, traj);
+            out.line(&report::console::record_line(&sc.name, r, &value));
+        }
+        if events && !sc.phases.is_empty() {
+            for line in report::console::events_table(&sc.name, traj) {
+                out.line(&line);
+            }
+        }
+    }
+    outcome.run.is_err()
+}
+
 fn split_studies(
     files: &[PathBuf],
     options: &scenario::LoadOptions,
