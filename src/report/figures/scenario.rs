@@ -85,7 +85,7 @@ pub fn caption(sc: &Scenario) -> String {
         .map(|(k, v)| format!("{k}: {v}"))
         .collect();
     format!(
-        "Scenario {} ({}). Atmosphere: {}. Thrust: {}. Aerodynamics: {}. Earth: {:?}, gravity {:?}.",
+        "Scenario {} ({}). Atmosphere: {}. Thrust: {}. Aerodynamics: {}. Earth: {}, gravity: {}.",
         sc.name,
         sc.file.display(),
         sc.atmosphere.source(),
@@ -95,8 +95,8 @@ pub fn caption(sc: &Scenario) -> String {
         } else {
             aero.join("; ")
         },
-        sc.earth.shape,
-        sc.earth.gravity,
+        sc.earth.shape.name(),
+        sc.earth.gravity.name(),
     )
 }
 
