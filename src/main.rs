@@ -428,9 +428,9 @@ fn study_line(
     dir: &Path,
 ) -> String {
     format!(
-        "study {}{shard}: {verb}{} members, {} ok, {} refused, {} failed, {} with warnings -> {}",
+        "study {}{shard}: {verb}{}, {} ok, {} refused, {} failed, {} with warnings -> {}",
         text::escape_controls(name),
-        c.members(),
+        text::counted(c.members(), "member"),
         c.ok,
         c.refused,
         c.failed,

@@ -96,10 +96,10 @@ pub fn section(file: &Path, options: &LoadOptions, reports: &Path) -> Result<Stu
     Ok(StudySection {
         name: study.name.clone(),
         description: format!(
-            "{} ({} members: {} ok, {} refused, {} failed). Results as written into {} by the \
+            "{} ({}: {} ok, {} refused, {} failed). Results as written into {} by the \
              last run of {}.",
             describe(&study),
-            study.members,
+            crate::text::counted(study.members, "member"),
             stored["study"]["ok"],
             stored["study"]["refused"],
             stored["study"]["failed"],
@@ -121,7 +121,13 @@ fn describe(study: &Study) -> String {
         let axes: Vec<String> = study
             .axes
             .iter()
-            .map(|a| format!("{} ({} values)", a.name, a.values.len()))
+            .map(|a| {
+                format!(
+                    "{} ({})",
+                    a.name,
+                    crate::text::counted(a.values.len(), "value")
+                )
+            })
             .collect();
         let what = if study.optimize.is_some() {
             "An optimisation for each member of a sweep over"
