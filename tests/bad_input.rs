@@ -13,25 +13,18 @@ const CORPUS: &str = "tests/bad-scenarios";
 
 /// Files whose problem has no place in the file, so their diagnostics need not carry a
 /// line:column.
-const NO_PLACE: &[&str] = &["empty-file", "step-budget-1000-phases"];
+const NO_PLACE: &[&str] = &[
+    "empty-file",
+    "propellant-without-propulsion-on-the-pad",
+    "step-budget-1000-phases",
+];
 
 /// Files the loader is known to report without a line:column although the problem has a
 /// place in the file (the diagnostic prints `:0:0:`). Loader defects, kept here so that the
 /// list is visible and shrinks when they are fixed: a file listed here that gains a place
-/// fails the test until it is removed from the list.
-/// Those below are refused by `scenario::guard`, which sees the checked model without places;
-/// they gain one when `build` applies the same rule at the field.
-const KNOWN_UNPLACED: &[&str] = &[
-    "ballistic-from-rest",
-    "ballistic-launch-at-90-deg",
-    "check-id-with-newline",
-    "launch-mass-overflow",
-    "max-steps-too-large",
-    "phase-name-with-newline",
-    "propellant-without-propulsion-on-the-pad",
-    "vertical-guidance-on-a-tilted-launch",
-    "zero-propellant-open-segment",
-];
+/// fails the test until it is removed from the list. (The refusals of `scenario::guard`,
+/// which sees the built model, are placed at their field path in the file as written.)
+const KNOWN_UNPLACED: &[&str] = &[];
 
 /// Bad files the loader is known to accept (a loader defect each). Their snapshot records
 /// the acceptance; a file listed here that becomes refused fails the test until it is

@@ -31,12 +31,14 @@ pub use yaml::{parse_str, read_text, snippet};
 /// Read, parse and validate the scenario at `file` (and the files it names), with included
 /// files confined to the current directory.
 pub fn load(file: &Path) -> Result<Scenario, InputError> {
-    build::load(file).and_then(guarded)
+    build::load(file).and_then(guarded).map_err(placed)
 }
 
 /// [`load`] with explicit options.
 pub fn load_with(file: &Path, options: &LoadOptions) -> Result<Scenario, InputError> {
-    build::load_with(file, options).and_then(guarded)
+    build::load_with(file, options)
+        .and_then(guarded)
+        .map_err(placed)
 }
 
 /// [`load_with`], each file's text passed through `edit` before it is parsed (the study
@@ -57,6 +59,21 @@ pub fn load_str(file: &Path, text: &str) -> Result<Scenario, InputError> {
 /// `sc` if it keeps the limits of [`guard`].
 fn guarded(sc: Scenario) -> Result<Scenario, InputError> {
     guard::check(&sc).map(|()| sc)
+}
+
+/// `e` with each diagnostic that has no place ([`guard`] sees the built model, not the
+/// file) placed at its field path in the file as written, with the line shown. Only for files
+/// read unedited: an edited file's lines are not the ones on disk.
+fn placed(mut e: InputError) -> InputError {
+    for d in e.diagnostics.iter_mut().filter(|d| d.line == 0) {
+        if let Some((file, line, column)) = overrides::place_of(&d.file, &d.path) {
+            d.snippet = read_text(&file)
+                .ok()
+                .and_then(|text| snippet(&text, line, column));
+            (d.file, d.line, d.column) = (file, line, column);
+        }
+    }
+    e
 }
 
 /// JSON Schema of the scenario format, for editors.

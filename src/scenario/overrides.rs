@@ -694,6 +694,30 @@ impl Edited {
     }
 }
 
+/// Where field `path` (`phases[0].guidance`) is written: the file (the scenario's, or the
+/// included file the path crosses into), and the 1-based line and column of its value.
+/// `None` when the file leaves the field out (a missing field has no place) or the path
+/// cannot be walked.
+pub fn place_of(file: &Path, path: &str) -> Option<(PathBuf, u64, u64)> {
+    let path = FieldPath::parse(path).ok()?;
+    let text = read_text(file).ok()?;
+    let root = tree(&text)?;
+    let (file, text, rest) = match walk(&root, &path, true) {
+        Walk::Include { name, rest } => {
+            let target = file.parent().unwrap_or(Path::new(".")).join(&name);
+            let text = read_text(&target).ok()?;
+            (target, text, rest)
+        }
+        _ => (file.to_path_buf(), text, path),
+    };
+    let root = tree(&text)?;
+    let Walk::Found(node) = walk(&root, &rest, false) else {
+        return None;
+    };
+    let (line, column) = line_column(&text, node.start());
+    Some((file, line, column))
+}
+
 /// The text of the value at `path` in the scenario `file` (following `vehicle:` and
 /// `propulsion:` into the files they name): what a sensitivity perturbs.
 pub fn current_value(file: &Path, path: &FieldPath) -> Result<String, String> {
