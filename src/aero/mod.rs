@@ -100,7 +100,7 @@ impl Aerodynamics {
         match &self.model {
             AeroModel::Tables { drag, lift } => [("drag table", drag), ("lift table", lift)]
                 .into_iter()
-                .filter_map(|(name, t)| t.as_ref().map(|t| (name, t.source.clone())))
+                .filter_map(|(name, t)| t.as_ref().map(|t| (name, t.described())))
                 .collect(),
             AeroModel::BuildUp(b) => b.sources(),
         }

@@ -21,6 +21,25 @@ pub struct CoefficientTable {
 }
 
 impl CoefficientTable {
+    /// The table's source as written, or, when the file gives none, what it is: `constant
+    /// 0.15 (no source given)` or `declared (no source given)`.
+    pub fn described(&self) -> String {
+        match (
+            self.source.is_empty(),
+            self.mach.is_empty(),
+            self.values.first(),
+        ) {
+            (false, _, _) => self.source.clone(),
+            (true, true, Some(v)) => {
+                format!(
+                    "constant {} (no source given)",
+                    crate::units::significant(*v, 6)
+                )
+            }
+            (true, _, _) => "declared (no source given)".to_string(),
+        }
+    }
+
     /// The coefficient `value` at every Mach number and incidence (`drag: 0.15`).
     pub fn constant(value: f64, source: String) -> Self {
         CoefficientTable {
