@@ -268,27 +268,7 @@ fn run(
     for outcome in &outcomes {
         run_failed |= report_outcome(outcome, reports, settings.events, &mut out, &mut tally);
     }
-    if let After::FiguresAndPdf { scenarios } = after {
-        match write_figures_and_pdf(reports, scenarios, &outcomes, &tally) {
-            Ok(notes) => notes
-                .iter()
-                .for_each(|n| say!("note: {}", text::message(n))),
-            Err(e) => {
-                say!(
-                    "error: cannot write the figures or the PDF report: {}",
-                    files::plain_io_error(&e)
-                );
-                tally.unwritten += 1;
-            }
-        }
-    }
-    if let Err(e) = durable.finish() {
-        say!(
-            "error: cannot flush the reports to disk: {}",
-            files::plain_io_error(&e)
-        );
-        tally.unwritten += 1;
-    }
+    tally.unwritten += finish_reports(after, reports, &outcomes, &tally, durable);
     out.line(&tally.closing_line());
     // A closed standard output (`| head -1`) is a quiet end: the reports are written.
     out.finish();
@@ -307,6 +287,40 @@ fn run(
 
 /// The files that hold a `study:` block, loaded, and the other files; or the exit code of a
 /// bad study.
+/// The run's last writes: the figures and the PDF when `after` asks for them, then the one
+/// flush to disk of every report file. Returns how many of those could not be written.
+fn finish_reports(
+    after: After<'_>,
+    reports: &Path,
+    outcomes: &[suite::Outcome],
+    tally: &Tally,
+    durable: report::DurableBatch,
+) -> usize {
+    let mut unwritten = 0;
+    if let After::FiguresAndPdf { scenarios } = after {
+        match write_figures_and_pdf(reports, scenarios, outcomes, tally) {
+            Ok(notes) => notes
+                .iter()
+                .for_each(|n| say!("note: {}", text::message(n))),
+            Err(e) => {
+                say!(
+                    "error: cannot write the figures or the PDF report: {}",
+                    files::plain_io_error(&e)
+                );
+                unwritten += 1;
+            }
+        }
+    }
+    if let Err(e) = durable.finish() {
+        say!(
+            "error: cannot flush the reports to disk: {}",
+            files::plain_io_error(&e)
+        );
+        unwritten += 1;
+    }
+    unwritten
+}
+
 /// The scenarios of `files` loaded (with `--set` overrides) and judgeable (each has a check
 /// or a record), or the exit code after printing why not; warnings are printed.
 fn load_judgeable(
@@ -590,9 +604,19 @@ fn check(files: &[PathBuf], options: &scenario::LoadOptions, set: &[Override]) -
     }
 }
 
-fn inspect(args: &InspectArgs) -> Result<String, String> {
+/// The models `inspect` reads: the vehicle and thrust program (from their own files, else
+/// from the scenario) and the atmosphere (the option's, else the scenario's, else U.S. 1976).
+fn inspected_models(
+    args: &InspectArgs,
+) -> Result<
+    (
+        Option<scenario::Vehicle>,
+        Option<wingrange::propulsion::ThrustProgram>,
+        wingrange::atmosphere::AtmosphereModel,
+    ),
+    String,
+> {
     use wingrange::atmosphere::AtmosphereModel;
-    use wingrange::inspect as series;
     let scenario = match &args.scenario {
         Some(f) => Some(scenario::load(f).map_err(|e| e.to_string())?),
         None => None,
@@ -616,6 +640,12 @@ fn inspect(args: &InspectArgs) -> Result<String, String> {
         (Some(AtmosphereArg::Vacuum), _) => AtmosphereModel::Vacuum,
         (None, Some(sc)) => sc.atmosphere,
     };
+    Ok((vehicle, program, atmosphere))
+}
+
+fn inspect(args: &InspectArgs) -> Result<String, String> {
+    use wingrange::inspect as series;
+    let (vehicle, program, atmosphere) = inspected_models(args)?;
     // `start:end:step` in the option's unit, or a range with units, `0 ft..40 km step 2 km`.
     let machs = || match args.mach.contains("..") {
         true => study::sweep::range_si(&args.mach, wingrange::units::Dimension::default())
@@ -734,6 +764,54 @@ fn git(args: &[&str]) -> Option<String> {
     (out.status.success() && !text.is_empty()).then_some(text)
 }
 
+/// `wingrange run`: the shard and the `--set` overrides read, then [`run`] with no figures.
+fn run_command(
+    paths: &[PathBuf],
+    reports: &Path,
+    settings: RunSettings,
+    allow_outside_tree: bool,
+    set: &[String],
+    shard: Option<String>,
+) -> ExitCode {
+    let shard = match shard.as_deref().map(study::shard::Shard::parse) {
+        None => None,
+        Some(Ok(sh)) => Some(sh),
+        Some(Err(e)) => {
+            say!("error: {}", text::message(&e));
+            return ExitCode::from(2);
+        }
+    };
+    match overrides(set) {
+        Ok(set) => run(
+            paths,
+            reports,
+            settings,
+            allow_outside_tree,
+            &set,
+            shard,
+            After::Nothing,
+        ),
+        Err(code) => code,
+    }
+}
+
+/// `text` printed to standard output (ending quietly on a closed pipe), or its error to
+/// standard error with exit code `error_code`.
+fn printed(text: Result<String, String>, error_code: u8) -> ExitCode {
+    match text {
+        Ok(text) => {
+            let mut out = Printer::new(std::io::stdout().lock());
+            out.text(&text);
+            out.finish();
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            say!("{e}");
+            ExitCode::from(error_code)
+        }
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
@@ -780,29 +858,11 @@ fn main() -> ExitCode {
             shard,
             events,
         }) => {
-            let shard = match shard.as_deref().map(study::shard::Shard::parse) {
-                None => None,
-                Some(Ok(sh)) => Some(sh),
-                Some(Err(e)) => {
-                    say!("error: {}", text::message(&e));
-                    return ExitCode::from(2);
-                }
+            let settings = RunSettings {
+                jobs: jobs.unwrap_or_else(default_jobs),
+                events,
             };
-            match overrides(&set) {
-                Ok(set) => run(
-                    &paths,
-                    &reports,
-                    RunSettings {
-                        jobs: jobs.unwrap_or_else(default_jobs),
-                        events,
-                    },
-                    allow_outside_tree,
-                    &set,
-                    shard,
-                    After::Nothing,
-                ),
-                Err(code) => code,
-            }
+            run_command(&paths, &reports, settings, allow_outside_tree, &set, shard)
         }
         Some(Command::Merge {
             studies,
@@ -817,29 +877,12 @@ fn main() -> ExitCode {
             Ok(set) => check(&files, &load_options(allow_outside_tree), &set),
             Err(code) => code,
         },
-        Some(Command::Inspect(args)) => match inspect(&args) {
-            Ok(text) => {
-                let mut out = Printer::new(std::io::stdout().lock());
-                out.text(&text);
-                out.finish();
-                ExitCode::SUCCESS
-            }
-            Err(e) => {
-                say!("{e}");
-                ExitCode::from(2)
-            }
-        },
-        Some(Command::Schema) => match serde_json::to_string_pretty(&scenario::json_schema()) {
-            Ok(text) => {
-                let mut out = Printer::new(std::io::stdout().lock());
-                out.line(&text);
-                out.finish();
-                ExitCode::SUCCESS
-            }
-            Err(e) => {
-                say!("error: {e}");
-                ExitCode::from(1)
-            }
-        },
+        Some(Command::Inspect(args)) => printed(inspect(&args), 2),
+        Some(Command::Schema) => printed(
+            serde_json::to_string_pretty(&scenario::json_schema())
+                .map(|json| json + "\n")
+                .map_err(|e| format!("error: {e}")),
+            1,
+        ),
     }
 }
