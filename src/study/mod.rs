@@ -682,16 +682,7 @@ pub fn run_shard(
         let mut start = first;
         while start < last {
             let end = (start + chunk).min(last);
-            let rows: Vec<(Outcome, Option<Found>)> = pool.install(|| {
-                (start..end)
-                    .into_par_iter()
-                    .map(|i| {
-                        let row = compute(study, options, i);
-                        bar.tick();
-                        row
-                    })
-                    .collect()
-            });
+            let rows = computed(study, options, &pool, &bar, start..end);
             for (k, (outcome, found)) in rows.iter().enumerate() {
                 counts.add(outcome);
                 if study.monte_carlo.is_some() {
@@ -716,16 +707,7 @@ pub fn run_shard(
             .filter(|_| shard.is_none_or(|sh| sh.k == 1))
         {
             let lines = sensitivity::compute(&study.file, options, s, &pool);
-            let f = std::fs::File::create(staging.join("sensitivity.csv"))?;
-            let mut w = csv::Writer::from_writer(f);
-            w.write_record(sensitivity::HEADER)?;
-            for r in sensitivity::rows(&lines) {
-                w.write_record(r)?;
-            }
-            let f = w
-                .into_inner()
-                .map_err(|e| std::io::Error::other(e.to_string()))?;
-            f.sync_all()?;
+            write_sensitivity(&staging.join("sensitivity.csv"), &lines)?;
         }
         if let Some(sh) = shard {
             write_synced(
@@ -744,6 +726,39 @@ pub fn run_shard(
         dir,
         checks,
     })
+}
+
+/// Members `range` of `study` computed on `pool`, in member order, each ticking `bar`.
+fn computed(
+    study: &Study,
+    options: &LoadOptions,
+    pool: &rayon::ThreadPool,
+    bar: &progress::Progress,
+    range: std::ops::Range<usize>,
+) -> Vec<(Outcome, Option<Found>)> {
+    pool.install(|| {
+        range
+            .into_par_iter()
+            .map(|i| {
+                let row = compute(study, options, i);
+                bar.tick();
+                row
+            })
+            .collect()
+    })
+}
+
+/// `sensitivity.csv` of the elasticities `lines`, flushed to disk.
+fn write_sensitivity(path: &Path, lines: &[sensitivity::Line]) -> std::io::Result<()> {
+    let mut w = csv::Writer::from_writer(std::fs::File::create(path)?);
+    w.write_record(sensitivity::HEADER)?;
+    for r in sensitivity::rows(lines) {
+        w.write_record(r)?;
+    }
+    let f = w
+        .into_inner()
+        .map_err(|e| std::io::Error::other(e.to_string()))?;
+    f.sync_all()
 }
 
 fn write_synced(path: &Path, bytes: &[u8]) -> std::io::Result<()> {

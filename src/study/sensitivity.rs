@@ -71,6 +71,30 @@ fn overrides(field: &Field, value: f64, tag: &str) -> Vec<Override> {
         .collect()
 }
 
+/// The results of the scenario with field `f` at p(1-h), p(1+h), p(1-h/2) and p(1+h/2), and
+/// the first reason a run gave no value.
+fn perturbed(
+    file: &Path,
+    options: &LoadOptions,
+    s: &Sensitivity,
+    f: &Field,
+) -> (Vec<Vec<Option<f64>>>, String) {
+    let h = s.step;
+    let mut reason = String::new();
+    let values = [-h, h, -h / 2.0, h / 2.0]
+        .iter()
+        .map(|&d| {
+            let set = overrides(f, f.base * (1.0 + d), &format!("{:+}", d));
+            let o = run_member(file, options, &set, &s.results, &[]);
+            if !o.reason.is_empty() && reason.is_empty() {
+                reason = o.reason.clone();
+            }
+            o.values
+        })
+        .collect();
+    (values, reason)
+}
+
 /// Compute every elasticity; the lines ranked by |elasticity| within each result (fields
 /// whose runs failed last).
 pub fn compute(
@@ -83,28 +107,8 @@ pub fn compute(
     let h = s.step;
     // Per field: results at p(1-h), p(1+h), p(1-h/2), p(1+h/2).
     let runs: Vec<(Vec<Vec<Option<f64>>>, String)> = pool.install(|| {
-        s.fields
-            .par_iter()
-            .map(|f| {
-                let mut reason = String::new();
-                let values = [-h, h, -h / 2.0, h / 2.0]
-                    .iter()
-                    .map(|&d| {
-                        let o = run_member(
-                            file,
-                            options,
-                            &overrides(f, f.base * (1.0 + d), &format!("{:+}", d)),
-                            &s.results,
-                            &[],
-                        );
-                        if !o.reason.is_empty() && reason.is_empty() {
-                            reason = o.reason.clone();
-                        }
-                        o.values
-                    })
-                    .collect();
-                (values, reason)
-            })
+        (s.fields.par_iter())
+            .map(|f| perturbed(file, options, s, f))
             .collect()
     });
     let mut lines = Vec::new();
