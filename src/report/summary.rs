@@ -43,6 +43,43 @@ pub fn check_json(r: &CheckResult) -> Value {
     })
 }
 
+/// One event: its names, phase and state (the CSV's columns).
+fn event_json(e: &crate::sim::record::EventRecord) -> Value {
+    let mut state = Map::new();
+    for (name, v) in COLUMNS.iter().zip(values(&e.sample)) {
+        state.insert((*name).to_string(), number(v));
+    }
+    json!({
+        "name": e.name,
+        "aliases": e.aliases,
+        "phase": e.phase,
+        "state": state,
+    })
+}
+
+/// Phase `k` as flown: its times, end, solver work and, for a non-vertical phase, its
+/// altitude oscillation.
+fn phase_json(sc: &Scenario, traj: &Trajectory, k: usize) -> Value {
+    let p = &traj.phases[k];
+    let mut phase = json!({
+        "name": p.name,
+        "guidance": p.guidance,
+        "start_s": number(p.start_s),
+        "end_s": number(p.end_s),
+        "end_reason": p.end_reason.name(),
+        "solver": stats(&p.stats),
+        "event_location": stats(&p.event_location_stats),
+    });
+    if !sc.phases[k].guidance.is_vertical() {
+        let o = traj.altitude_oscillation(k);
+        phase["altitude_oscillation"] = json!({
+            "extrema": o.extrema,
+            "largest_swing_m": number(o.largest_swing_m),
+        });
+    }
+    phase
+}
+
 /// The whole summary; `failure` is the error that ended the run, if it failed (its
 /// `status` is then `failed`, else `completed`).
 pub fn summary_json(
@@ -51,45 +88,9 @@ pub fn summary_json(
     checks: &[CheckResult],
     failure: Option<&SimError>,
 ) -> Value {
-    let events: Vec<Value> = traj
-        .events
-        .iter()
-        .map(|e| {
-            let mut state = Map::new();
-            for (name, v) in COLUMNS.iter().zip(values(&e.sample)) {
-                state.insert((*name).to_string(), number(v));
-            }
-            json!({
-                "name": e.name,
-                "aliases": e.aliases,
-                "phase": e.phase,
-                "state": state,
-            })
-        })
-        .collect();
-    let phases: Vec<Value> = traj
-        .phases
-        .iter()
-        .enumerate()
-        .map(|(k, p)| {
-            let mut phase = json!({
-                "name": p.name,
-                "guidance": p.guidance,
-                "start_s": number(p.start_s),
-                "end_s": number(p.end_s),
-                "end_reason": p.end_reason.name(),
-                "solver": stats(&p.stats),
-                "event_location": stats(&p.event_location_stats),
-            });
-            if !sc.phases[k].guidance.is_vertical() {
-                let o = traj.altitude_oscillation(k);
-                phase["altitude_oscillation"] = json!({
-                    "extrema": o.extrema,
-                    "largest_swing_m": number(o.largest_swing_m),
-                });
-            }
-            phase
-        })
+    let events: Vec<Value> = traj.events.iter().map(event_json).collect();
+    let phases: Vec<Value> = (0..traj.phases.len())
+        .map(|k| phase_json(sc, traj, k))
         .collect();
     json!({
         "scenario": sc.name,

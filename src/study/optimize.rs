@@ -176,56 +176,11 @@ pub fn optimize(
         failed: &failed,
     };
     let (x, convergence) = if opt.over.len() == 1 {
-        let b = &opt.over[0];
-        // Brent's test is |x - m| <= 2 tol - (b - a)/2 with tol = eps |x| + t.
-        let solver =
-            BrentOpt::new(b.min, b.max).set_tolerance(f64::EPSILON.sqrt(), opt.tolerance / 3.0);
-        match Executor::new(OneD(problem), solver)
-            .configure(|s| s.max_iters(opt.max_evaluations))
-            .run()
-        {
-            Ok(res) => {
-                let state = res.state();
-                let x = state.get_best_param().copied().unwrap_or(f64::NAN);
-                (vec![x], convergence(state.get_termination_status()))
-            }
-            Err(e) => (vec![f64::NAN], format!("optimiser error: {e}")),
-        }
+        brent(problem, opt)
     } else {
-        let centre: Vec<f64> = opt.over.iter().map(|b| 0.5 * (b.min + b.max)).collect();
-        let mut simplex = vec![centre.clone()];
-        for (k, b) in opt.over.iter().enumerate() {
-            let mut p = centre.clone();
-            p[k] += 0.25 * (b.max - b.min);
-            simplex.push(p);
-        }
-        let solver = match NelderMead::new(simplex).with_sd_tolerance(opt.tolerance) {
-            Ok(s) => s,
-            Err(e) => {
-                return failed_found(opt, format!("optimiser error: {e}"), results, checks);
-            }
-        };
-        match Executor::new(ManyD(problem), solver)
-            .configure(|s| s.max_iters(opt.max_evaluations))
-            .run()
-        {
-            Ok(res) => {
-                let state = res.state();
-                let x: Vec<f64> = state
-                    .get_best_param()
-                    .map(|p| {
-                        p.iter()
-                            .zip(&opt.over)
-                            .map(|(&v, b)| v.clamp(b.min, b.max))
-                            .collect()
-                    })
-                    .unwrap_or_else(|| vec![f64::NAN; opt.over.len()]);
-                (x, convergence(state.get_termination_status()))
-            }
-            Err(e) => (
-                vec![f64::NAN; opt.over.len()],
-                format!("optimiser error: {e}"),
-            ),
+        match nelder_mead(problem, opt) {
+            Ok(found) => found,
+            Err(e) => return failed_found(opt, e, results, checks),
         }
     };
     let at_optimum = run_member(file, options, &problem.overrides(&x), results, checks);
@@ -247,6 +202,65 @@ pub fn optimize(
         convergence,
         at_optimum,
     }
+}
+
+/// One field: Brent's method on [min, max]; the best value and how the search ended.
+fn brent(problem: Problem<'_>, opt: &Optimize) -> (Vec<f64>, String) {
+    let b = &opt.over[0];
+    // Brent's test is |x - m| <= 2 tol - (b - a)/2 with tol = eps |x| + t.
+    let solver =
+        BrentOpt::new(b.min, b.max).set_tolerance(f64::EPSILON.sqrt(), opt.tolerance / 3.0);
+    match Executor::new(OneD(problem), solver)
+        .configure(|s| s.max_iters(opt.max_evaluations))
+        .run()
+    {
+        Ok(res) => {
+            let state = res.state();
+            let x = state.get_best_param().copied().unwrap_or(f64::NAN);
+            (vec![x], convergence(state.get_termination_status()))
+        }
+        Err(e) => (vec![f64::NAN], format!("optimiser error: {e}")),
+    }
+}
+
+/// Several fields: Nelder-Mead from a simplex about the bounds' centre (each vertex a quarter
+/// of a range along one field); the best point, clamped to the bounds, and how the search
+/// ended, or why the simplex was refused.
+fn nelder_mead(problem: Problem<'_>, opt: &Optimize) -> Result<(Vec<f64>, String), String> {
+    let centre: Vec<f64> = opt.over.iter().map(|b| 0.5 * (b.min + b.max)).collect();
+    let mut simplex = vec![centre.clone()];
+    for (k, b) in opt.over.iter().enumerate() {
+        let mut p = centre.clone();
+        p[k] += 0.25 * (b.max - b.min);
+        simplex.push(p);
+    }
+    let solver = NelderMead::new(simplex)
+        .with_sd_tolerance(opt.tolerance)
+        .map_err(|e| format!("optimiser error: {e}"))?;
+    Ok(
+        match Executor::new(ManyD(problem), solver)
+            .configure(|s| s.max_iters(opt.max_evaluations))
+            .run()
+        {
+            Ok(res) => {
+                let state = res.state();
+                let x: Vec<f64> = state
+                    .get_best_param()
+                    .map(|p| {
+                        p.iter()
+                            .zip(&opt.over)
+                            .map(|(&v, b)| v.clamp(b.min, b.max))
+                            .collect()
+                    })
+                    .unwrap_or_else(|| vec![f64::NAN; opt.over.len()]);
+                (x, convergence(state.get_termination_status()))
+            }
+            Err(e) => (
+                vec![f64::NAN; opt.over.len()],
+                format!("optimiser error: {e}"),
+            ),
+        },
+    )
 }
 
 fn failed_found(
