@@ -14,16 +14,6 @@ use crate::guidance::Mode;
 use crate::scenario::{EndCondition, Phase, event_names};
 use crate::sim::record::Sample;
 
-/// Whether phase `k` starts on the pad at (`t`, `s`): the flight's first phase, vertical,
-/// at launch, at rest on the surface.
-fn on_pad(k: usize, t: f64, phase: &Phase, s: &State) -> bool {
-    k == 0
-        && t == 0.0
-        && phase.guidance.is_vertical()
-        && s.velocity_m_s == 0.0
-        && s.altitude_m <= 0.0
-}
-
 /// `s` after burning on the pad for `dt` at thrust `thrust_n` and burn rate `mdot`.
 fn burnt(mut s: State, thrust_n: f64, mdot: f64, dt: f64) -> State {
     s.mass_kg -= mdot * dt;
@@ -41,8 +31,9 @@ impl Runner<'_> {
         t: f64,
         state: State,
     ) -> Result<(f64, State), Box<SimError>> {
+        // The flight's first phase at launch, by the rule the loader predicts `liftoff` by.
         let phase = &self.sc.phases[k];
-        if !on_pad(k, t, phase, &state) {
+        if !(k == 0 && t == 0.0 && event_names::starts_on_pad(&self.sc.initial, phase)) {
             return Ok((t, state));
         }
         let (mut t, mut s) = (t, state);
