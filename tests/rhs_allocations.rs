@@ -8,6 +8,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::path::Path;
 use wingrange::aero::{AeroModel, Evaluation};
+use wingrange::atmosphere::Piece;
 use wingrange::guidance::Mode;
 use wingrange::scenario::{Scenario, Schedule, ScheduleAxis, load};
 use wingrange::sim::State;
@@ -123,22 +124,30 @@ fn evaluate_everywhere(sc: &Scenario) -> (u64, u64) {
         .iter()
         .map(|s| scaling.to_vector(s))
         .collect();
+    // The whole profile, and one piece of it continued past its bounds (a leg's).
+    let airs = [
+        Piece::whole(environment.atmosphere),
+        Piece::at(environment.atmosphere, 30_000.0, true, true),
+    ];
     let pass = |sum: &mut f64| -> u64 {
         let mut dy = StateVector::zeros();
         let mut evaluations = 0;
         for &mode in &modes {
             for &segment in &segments {
-                let dynamics = Dynamics {
-                    environment,
-                    mode,
-                    segment,
-                    scaling,
-                    schedule,
-                };
-                for (k, y) in vectors.iter().enumerate() {
-                    dynamics.vector_derivative(k as f64, y, &mut dy);
-                    *sum += dy.sum();
-                    evaluations += 1;
+                for air in airs {
+                    let dynamics = Dynamics {
+                        environment,
+                        air,
+                        mode,
+                        segment,
+                        scaling,
+                        schedule,
+                    };
+                    for (k, y) in vectors.iter().enumerate() {
+                        dynamics.vector_derivative(k as f64, y, &mut dy);
+                        *sum += dy.sum();
+                        evaluations += 1;
+                    }
                 }
             }
         }

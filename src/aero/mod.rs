@@ -40,6 +40,14 @@ pub struct Aerodynamics {
 }
 
 impl Aerodynamics {
+    /// Whether the coefficients read the air's kinetic temperature: only Van Driest II
+    /// friction does (through Sutherland's viscosity in the Reynolds number). The
+    /// atmosphere's kinks in that temperature alone (U.S. 1976's Table 8 nodes) matter to a
+    /// flight only then.
+    pub fn reads_temperature(&self) -> bool {
+        matches!(&self.model, AeroModel::BuildUp(b) if b.friction_depends_on_reynolds())
+    }
+
     /// (C_D, C_L) on the reference area at flight condition `c`.
     pub fn coefficients(&self, c: &FlightCondition) -> (f64, f64) {
         match &self.model {

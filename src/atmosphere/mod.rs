@@ -9,12 +9,14 @@
 //! * [`AtmosphereModel::Vacuum`]: no atmosphere at all.
 
 mod naca1925;
+mod piece;
 mod us1976_grid;
 mod us1976_lower;
 mod us1976_tables;
 mod us1976_upper;
 
 pub use naca1925::naca1925;
+pub use piece::Piece;
 
 #[cfg(test)]
 mod naca1925_tests;
@@ -73,6 +75,24 @@ impl AtmosphereModel {
             AtmosphereModel::Naca1925 => vec![naca1925::Z_ISOTHERMAL_M],
             AtmosphereModel::Vacuum => vec![],
         }
+    }
+
+    /// The breakpoints of what a flight reads of the profile: all of them when it reads the
+    /// kinetic temperature, else without the nodes of U.S. 1976's Table 8 (M/M0 enters
+    /// nothing but the kinetic temperature: pressure, density and the speed of sound follow
+    /// the molecular-scale temperature, which has no kink there).
+    pub fn breakpoints_read_m(&self, temperature_read: bool) -> Vec<f64> {
+        let mut b = self.breakpoints_m();
+        if !temperature_read && *self == AtmosphereModel::UsStandard1976 {
+            use us1976_tables as t;
+            let last = t::M_RATIO.len() - 1;
+            let node = |z: f64| {
+                let x = (z - t::M_RATIO_Z_START) / t::M_RATIO_DZ;
+                x > -0.5 && x < last as f64 - 0.5 && (x - x.round()).abs() < 1e-9
+            };
+            b.retain(|&z| !node(z));
+        }
+        b
     }
 
     /// Ambient state at geometric altitude `altitude_m` (metres above the reference surface).

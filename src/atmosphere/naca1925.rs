@@ -71,13 +71,21 @@ pub fn naca1925(altitude_m: f64) -> Ambient {
         };
     }
     let z = altitude_m.max(Z_FLOOR_M);
-    let (t, p) = if z < Z_ISOTHERMAL_M {
-        let t = T0_K - LAPSE_K_M * z;
-        (t, P0_PA * (t / T0_K).powf(1.0 / N_EXPONENT))
-    } else {
+    naca1925_layer(z, z >= Z_ISOTHERMAL_M)
+}
+
+/// The troposphere's formulas (`isothermal` false: T = T0 - a z, p = p0 (T/T0)^(1/n)) or
+/// the isothermal layer's (p falling with the scale height R T_i / g0 from its base) at
+/// altitude `z` (m), continued past the layer's end when `z` lies outside it (what a leg of
+/// integration that started in that layer evaluates; see `sim::watch`).
+pub fn naca1925_layer(z: f64, isothermal: bool) -> Ambient {
+    let (t, p) = if isothermal {
         let p_t = P0_PA * (T_ISOTHERMAL_K / T0_K).powf(1.0 / N_EXPONENT);
         let h = R_AIR * T_ISOTHERMAL_K / G0_M_S2;
         (T_ISOTHERMAL_K, p_t * (-(z - Z_ISOTHERMAL_M) / h).exp())
+    } else {
+        let t = T0_K - LAPSE_K_M * z;
+        (t, P0_PA * (t / T0_K).powf(1.0 / N_EXPONENT))
     };
     Ambient {
         temperature_k: t,

@@ -74,11 +74,9 @@ fn layer_index(h: f64) -> usize {
     LAYER_BASE_H.iter().rposition(|&hb| hb <= h).unwrap_or(0)
 }
 
-/// Molecular-scale temperature and pressure at geopotential altitude `h`
-/// (m'), eqs. (23) and (33a)/(33b): T_M = T_M,b + L_M,b·(H − H_b), in K, and
-/// P in Pa.
-pub fn molecular_temperature_and_pressure(h: f64) -> (f64, f64) {
-    let b = layer_index(h);
+/// Layer `b`'s formulas (eqs. 23, 33a, 33b) at geopotential altitude `h` (m'), continued past
+/// the layer's ends when `h` lies outside it: T_M in K, P in Pa.
+fn layer_temperature_and_pressure(h: f64, b: usize) -> (f64, f64) {
     let (tb, pb) = layer_bases()[b];
     let dh = h - LAYER_BASE_H[b];
     (
@@ -87,20 +85,55 @@ pub fn molecular_temperature_and_pressure(h: f64) -> (f64, f64) {
     )
 }
 
+/// Which piece of the M/M0 profile (Table 8) an altitude lies on: 1 below 80 km, the
+/// linear interpolation between Table 8's entries `k` and `k + 1`, or the 86 km value held
+/// above.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WeightPiece {
+    Below,
+    Between(usize),
+    Above,
+}
+
+impl WeightPiece {
+    /// The piece geometric altitude `z` (m) lies on (a node belongs to the piece above it).
+    pub fn of(z: f64) -> WeightPiece {
+        let x = (z - M_RATIO_Z_START) / M_RATIO_DZ;
+        let last = M_RATIO.len() - 1;
+        if x.is_nan() || x < 0.0 {
+            WeightPiece::Below
+        } else if x >= last as f64 {
+            WeightPiece::Above
+        } else {
+            WeightPiece::Between(x as usize) // 0 <= x < last
+        }
+    }
+
+    /// M/M0 at geometric altitude `z` (m) by this piece's formula, continued past its ends.
+    fn ratio(self, z: f64) -> f64 {
+        match self {
+            WeightPiece::Below => 1.0,
+            WeightPiece::Above => M_RATIO[M_RATIO.len() - 1],
+            WeightPiece::Between(i) => {
+                let x = (z - M_RATIO_Z_START) / M_RATIO_DZ;
+                M_RATIO[i] + (M_RATIO[i + 1] - M_RATIO[i]) * (x - i as f64)
+            }
+        }
+    }
+}
+
 /// Ratio M/M0 of the mean molecular weight at geometric altitude `z` (m):
 /// 1 below 80 km, Table 8 linearly interpolated from 80 to 86 km (held at the
-/// 86 km value above). Dimensionless.
+/// 86 km value above). Dimensionless. (The tests' reading of Table 8.)
+#[cfg(test)]
 pub fn molecular_weight_ratio(z: f64) -> f64 {
-    let x = (z - M_RATIO_Z_START) / M_RATIO_DZ;
-    if x.is_nan() || x <= 0.0 {
-        return 1.0;
-    }
-    let last = M_RATIO.len() - 1;
-    if x >= last as f64 {
-        return M_RATIO[last];
-    }
-    let i = x as usize; // 0 <= x < last
-    M_RATIO[i] + (M_RATIO[i + 1] - M_RATIO[i]) * (x - i as f64)
+    WeightPiece::of(z).ratio(z)
+}
+
+/// The layer of Table 4 and the piece of Table 8 at geometric altitude `z` (m): the
+/// formulas [`ambient_on`] evaluates there.
+pub fn pieces_at(z: f64) -> (usize, WeightPiece) {
+    (layer_index(geopotential(z)), WeightPiece::of(z))
 }
 
 /// Ambient state at geometric altitude `z` (m) for z < 86 km:
@@ -112,9 +145,21 @@ pub fn molecular_weight_ratio(z: f64) -> f64 {
 /// altitude is clamped there.
 pub fn ambient(z: f64) -> Ambient {
     let z = if z < Z_FLOOR { Z_FLOOR } else { z };
-    let (tm, p) = molecular_temperature_and_pressure(geopotential(z));
+    let (layer, weight) = pieces_at(z);
+    ambient_on(z, layer, Some(weight))
+}
+
+/// The ambient state at geometric altitude `z` (m) by the formulas of Table 4's `layer` and
+/// Table 8's piece `weight` (`None`: Table 8 as it is, kinks and all), whether or not `z`
+/// lies in them: [`ambient`] where it does, and
+/// the same smooth formulas continued past the layer's ends where it does not (what a leg of
+/// integration that started in that layer evaluates, so that no step sees the kink at the
+/// layer's end; see `sim::watch`).
+pub fn ambient_on(z: f64, layer: usize, weight: Option<WeightPiece>) -> Ambient {
+    let (tm, p) = layer_temperature_and_pressure(geopotential(z), layer);
+    let weight = weight.unwrap_or_else(|| WeightPiece::of(z));
     Ambient {
-        temperature_k: tm * molecular_weight_ratio(z),
+        temperature_k: tm * weight.ratio(z),
         pressure_pa: p,
         density_kg_m3: p * M0 / (R_STAR * tm),
         speed_of_sound_m_s: (GAMMA * R_STAR * tm / M0).sqrt(),

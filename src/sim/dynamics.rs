@@ -18,7 +18,7 @@
 //! vertical: dV/dt = (F - D sign V)/m - g, dtheta/dt = 0, dx/dt = 0, dy/dt = V.
 
 use crate::aero::{Aerodynamics, FlightCondition};
-use crate::atmosphere::{Ambient, AtmosphereModel};
+use crate::atmosphere::{Ambient, AtmosphereModel, Piece};
 use crate::earth::Earth;
 use crate::guidance::{Flight, Mode};
 use crate::propulsion::Segment;
@@ -105,11 +105,14 @@ pub struct PhaseSchedule<'a> {
     pub phase_start_s: f64,
 }
 
-/// The right-hand side for one leg: a fixed guidance mode and a fixed burning segment (or
-/// none).
+/// The right-hand side for one leg: a fixed guidance mode, a fixed burning segment (or
+/// none) and one smooth piece of the atmosphere's profile ([`Piece`]: the leg watches its
+/// bounds, so no step of it sees a kink of the profile).
 #[derive(Debug, Clone, Copy)]
 pub struct Dynamics<'a> {
     pub environment: Environment<'a>,
+    /// The piece of the atmosphere's profile the leg flies in ([`Piece::whole`] off a leg).
+    pub air: Piece,
     pub mode: Mode,
     pub segment: Option<&'a Segment>,
     pub scaling: Scaling,
@@ -120,7 +123,7 @@ impl Dynamics<'_> {
     /// The flight condition guidance reads at time `t`, state `s`, with the ambient air.
     pub fn flight(&self, t: f64, s: &State) -> (Flight, Ambient) {
         let env = &self.environment;
-        let ambient = env.atmosphere.ambient(s.altitude_m);
+        let ambient = self.air.ambient(s.altitude_m);
         let speed = s.velocity_m_s.abs();
         let mach = speed / ambient.speed_of_sound_m_s;
         let theta = s.flight_path_angle_rad;

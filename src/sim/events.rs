@@ -44,6 +44,55 @@ pub fn crosses(before: f64, after: f64, direction: Direction) -> bool {
     }
 }
 
+/// One end of an accepted step: time, state and the derivative there.
+pub type StepEnd<'a> = (f64, &'a StateVector, &'a StateVector);
+
+/// The time inside the step `a` -> `b` at which the cubic Hermite interpolant of state
+/// component `i` (its end values and derivatives; Hairer, Norsett & Wanner, *Solving
+/// Ordinary Differential Equations I*, Section II.6) reaches an extremum past `threshold`,
+/// when both ends lie strictly on one side of it: the flight crossed the threshold and came
+/// back inside one step, which the signs of the step's ends alone do not show. `None`
+/// otherwise.
+///
+/// With s = (t - t_a)/h, p(s) = h00 y_a + h10 h f_a + h01 y_b + h11 h f_b, and
+/// dp/ds = A s^2 + B s + C, where A = 6 y_a + 3 h f_a - 6 y_b + 3 h f_b,
+/// B = -6 y_a - 4 h f_a + 6 y_b - 2 h f_b, C = h f_a.
+pub fn excursion(a: StepEnd<'_>, b: StepEnd<'_>, i: usize, threshold: f64) -> Option<f64> {
+    let h = b.0 - a.0;
+    let (ya, yb) = (a.1[i] - threshold, b.1[i] - threshold);
+    let (fa, fb) = (h * a.2[i], h * b.2[i]);
+    if !(h > 0.0 && ya * yb > 0.0) {
+        return None;
+    }
+    let (qa, qb, qc) = (
+        6.0 * ya + 3.0 * fa - 6.0 * yb + 3.0 * fb,
+        -6.0 * ya - 4.0 * fa + 6.0 * yb - 2.0 * fb,
+        fa,
+    );
+    let roots: [f64; 2] = if qa.abs() <= 1e-300 {
+        [-qc / qb, f64::NAN]
+    } else {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc < 0.0 {
+            return None;
+        }
+        let r = disc.sqrt();
+        [(-qb - r) / (2.0 * qa), (-qb + r) / (2.0 * qa)]
+    };
+    let p = |s: f64| {
+        let (s2, s3) = (s * s, s * s * s);
+        (2.0 * s3 - 3.0 * s2 + 1.0) * ya
+            + (s3 - 2.0 * s2 + s) * fa
+            + (3.0 * s2 - 2.0 * s3) * yb
+            + (s3 - s2) * fb
+    };
+    roots
+        .into_iter()
+        .filter(|&s| s > 0.0 && s < 1.0 && p(s) * ya <= 0.0)
+        .reduce(f64::min)
+        .map(|s| a.0 + s * h)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -56,5 +105,25 @@ mod tests {
         assert!(!crosses(-1.0, 1.0, Direction::Falling));
         assert!(crosses(-1.0, 1.0, Direction::Either));
         assert!(crosses(-1.0, 0.0, Direction::Rising));
+    }
+
+    fn vector(x: f64) -> StateVector {
+        StateVector::from([0.0, x, 0.0, 0.0, 0.0, 0.0])
+    }
+
+    /// y(t) = t (1 - t) on [0, 1] peaks at 0.25 at t = 0.5 (a cubic interpolant is exact
+    /// for it): a threshold of 0.2 is crossed and left inside the step, 0.3 is not reached,
+    /// and nothing is an excursion when an end lies past the threshold.
+    #[test]
+    fn an_excursion_inside_one_step() {
+        let (ya, yb) = (vector(0.0), vector(0.0));
+        let (fa, fb) = (vector(1.0), vector(-1.0));
+        let at = |c: f64| excursion((0.0, &ya, &fa), (1.0, &yb, &fb), 1, c);
+        let t = at(0.2).expect("crossed");
+        assert!((t - 0.5).abs() < 1e-12);
+        assert_eq!(at(0.3), None);
+        assert_eq!(at(-0.1), None);
+        let high = vector(0.25);
+        assert_eq!(excursion((0.0, &high, &fa), (1.0, &yb, &fb), 1, 0.2), None);
     }
 }

@@ -5,7 +5,7 @@
 //! one step past the event; the event itself is then located by [`super::locate`].
 
 use super::dynamics::{Dynamics, StateVector};
-use super::events::{crosses, departing_value};
+use super::events::{crosses, departing_value, excursion};
 use crate::scenario::Direction;
 use crate::scenario::{Method, SolverSettings};
 use ode_solvers::{Dop853, Dopri5, OutputType, System};
@@ -15,6 +15,20 @@ pub trait EventFunction {
     /// The value whose zero is the event.
     fn value(&self, t: f64, y: &StateVector) -> f64;
     fn direction(&self) -> Direction;
+    /// `Some((i, c))` when the function is state component `i` minus `c`: a step whose
+    /// interpolant of that component crosses `c` and comes back ([`excursion`]) is then a
+    /// crossing too (the bounds of a leg's piece of the atmosphere, whose formulas the leg
+    /// continues past them).
+    fn excursion_component(&self) -> Option<(usize, f64)> {
+        None
+    }
+    /// `Some(d)` when the event needs only an exact state past its crossing with the root
+    /// at most `d` seconds before it, not a bracket of 1e-10 s (a leg's switch from one
+    /// piece of the atmosphere to the next: switching `d` late changes the state by about
+    /// the jump in slope times V d^2, far below the tolerances).
+    fn settle_within_s(&self) -> Option<f64> {
+        None
+    }
 }
 
 /// Solver work counters.
@@ -51,8 +65,8 @@ pub struct Leg {
     pub states: Vec<StateVector>,
     pub stats: SolverStats,
     pub stop: Stop,
-    /// The derivative f(t, y) the solver computed at the last two accepted points
-    /// (`before`, `last`); `None` where it reported none (the leg's start).
+    /// The derivative f(t, y) at the last two accepted points (`before`, `last`), as the
+    /// solver reported them; at the leg's start, the one the leg computed there, or `None`.
     pub derivatives: EndDerivatives,
 }
 
@@ -79,18 +93,13 @@ impl Leg {
         if n < 2 {
             return None;
         }
-        // The derivative before the last one belongs to the step's start only if the solver
-        // reported one there (it reports none at the leg's start).
-        let before = if n >= 3 {
-            self.derivatives.before
-        } else {
-            None
-        };
+        // The derivative before the last one belongs to the step's start (at the leg's
+        // start, only when the leg computed it there: the solver reports none).
         Some((
             StepPoint {
                 t: self.times[n - 2],
                 y: self.states[n - 2],
-                f: before,
+                f: self.derivatives.before,
             },
             StepPoint {
                 t: self.times[n - 1],
@@ -129,7 +138,11 @@ struct Watcher<'a, 'b> {
     dynamics: &'a Dynamics<'a>,
     events: &'a [&'a dyn EventFunction],
     last: Vec<f64>,
+    /// The last accepted point (the leg's start at first).
+    previous: (f64, StateVector),
     derivatives: &'b mut EndDerivatives,
+    /// Whether a watched function crossed on the last accepted step.
+    fired: &'b mut bool,
 }
 
 impl System<f64, StateVector> for Watcher<'_, '_> {
@@ -142,12 +155,19 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
         if !y.iter().all(|v| v.is_finite()) {
             return true;
         }
+        let (ta, ya) = self.previous;
+        let start = self.derivatives.before.map(|fa| (ta, ya, fa));
         let mut fired = false;
         for (event, last) in self.events.iter().zip(self.last.iter_mut()) {
             let now = event.value(t, y);
             fired |= crosses(*last, now, event.direction());
+            if let (Some((i, c)), Some((ta, ya, fa))) = (event.excursion_component(), start) {
+                fired |= excursion((ta, &ya, &fa), (t, y, dy), i, c).is_some();
+            }
             *last = now;
         }
+        self.previous = (t, *y);
+        *self.fired = fired;
         fired
     }
 }
@@ -189,13 +209,15 @@ impl Controller {
 /// bounded by `max_steps` instead.
 const NEVER_TEST_STIFFNESS: u32 = u32::MAX;
 
-/// The watched values at a leg's start as the watcher takes them ([`departing_value`]), and
-/// the right-hand-side evaluations that took (one, if a value lies on its root).
+/// The watched values at a leg's start as the watcher takes them ([`departing_value`]), the
+/// derivative there if it was needed (a value on its root, or a function whose excursions
+/// the first step's interpolant must show), and the right-hand-side evaluations that took
+/// (none or one).
 fn start_values(
     dynamics: &Dynamics<'_>,
     (t0, y0): (f64, &StateVector),
     events: &[&dyn EventFunction],
-) -> (Vec<f64>, u64) {
+) -> (Vec<f64>, Option<StateVector>, u64) {
     let mut f0 = None;
     let mut evaluations = 0;
     let mut derivative = || {
@@ -209,7 +231,10 @@ fn start_values(
     let values = (events.iter())
         .map(|e| departing_value(*e, (t0, y0), &mut derivative))
         .collect();
-    (values, evaluations)
+    if events.iter().any(|e| e.excursion_component().is_some()) {
+        derivative();
+    }
+    (values, f0, evaluations)
 }
 
 /// Integrate from (`t0`, `y0`) to `t1`, stopping after the first step where an event fires.
@@ -222,13 +247,19 @@ pub fn integrate_leg(
     events: &[&dyn EventFunction],
     first_step: Option<f64>,
 ) -> Result<Leg, LegFailure> {
-    let mut derivatives = EndDerivatives::default();
-    let (start, start_rhs) = start_values(dynamics, (t0, &y0), events);
+    let (start, f0, start_rhs) = start_values(dynamics, (t0, &y0), events);
+    let mut derivatives = EndDerivatives {
+        before: None,
+        last: f0,
+    };
+    let mut fired = false;
     let watcher = Watcher {
         dynamics,
         events,
-        last: start.clone(),
+        last: start,
+        previous: (t0, y0),
         derivatives: &mut derivatives,
+        fired: &mut fired,
     };
     if t1 <= t0 {
         return Ok(Leg {
@@ -276,7 +307,7 @@ pub fn integrate_leg(
         }
         failure
     })?;
-    let stop = classify(&times, &states, events, &start);
+    let stop = classify(&states, fired);
     Ok(Leg {
         times,
         states,
@@ -318,35 +349,12 @@ impl LegFailure {
     }
 }
 
-/// Why the leg ended, from its last two points (the watcher itself is consumed by the
-/// solver, so its verdict is recomputed from the output); `start` holds the watched values
-/// at the leg's start as the watcher took them ([`departing_value`]).
-fn classify(
-    times: &[f64],
-    states: &[StateVector],
-    events: &[&dyn EventFunction],
-    start: &[f64],
-) -> Stop {
-    let n = states.len();
-    if n == 0 {
-        return Stop::Reached;
+/// Why the leg ended: a state no longer finite, a watched function that crossed on its last
+/// step (`fired`, as the watcher saw it), or neither.
+fn classify(states: &[StateVector], fired: bool) -> Stop {
+    match states.last() {
+        Some(y) if !y.iter().all(|v| v.is_finite()) => Stop::NonFinite,
+        Some(_) if fired => Stop::Event,
+        _ => Stop::Reached,
     }
-    if !states[n - 1].iter().all(|v| v.is_finite()) {
-        return Stop::NonFinite;
-    }
-    if n >= 2 {
-        let (ta, tb) = (times[n - 2], times[n - 1]);
-        let fired = events.iter().zip(start).any(|(e, at_start)| {
-            let before = if n == 2 {
-                *at_start
-            } else {
-                e.value(ta, &states[n - 2])
-            };
-            crosses(before, e.value(tb, &states[n - 1]), e.direction())
-        });
-        if fired {
-            return Stop::Event;
-        }
-    }
-    Stop::Reached
 }

@@ -23,7 +23,7 @@
 //! the condition holds in the state handed to the next phase.
 
 use super::dynamics::{Dynamics, StateVector};
-use super::events::{crosses, departing_value};
+use super::events::{crosses, departing_value, excursion};
 use super::integrate::{EventFunction, LegFailure, SolverStats, StepPoint, integrate_leg};
 use crate::scenario::SolverSettings;
 
@@ -165,12 +165,7 @@ fn newton_trial(
     past: bool,
     tolerance: f64,
 ) -> Option<f64> {
-    let e = DIFFERENCE_STEP_S;
-    let slope = (event.value(t + e, &(y + f * e)) - event.value(t - e, &(y - f * e))) / (2.0 * e);
-    let step = -g / slope;
-    if !step.is_finite() {
-        return None;
-    }
+    let step = newton_step(event, (t, y, f), g)?;
     if step.abs() >= 0.25 * tolerance {
         return Some(t + step);
     }
@@ -179,6 +174,18 @@ fn newton_trial(
     // about 2 |step| and the after-crossing end lies that close to the root.
     let across = (2.0 * step.abs()).max(8.0 * f64::EPSILON * t.abs().max(1.0));
     Some(if past { t - across } else { t + across })
+}
+
+/// The Newton step -g / (dg/dt) from an exact state (`t`, `y`, `f`) with value `g`, where
+/// dg/dt = (g(y + e f) - g(y - e f)) / 2e; `None` where it is not finite.
+fn newton_step(
+    event: &dyn EventFunction,
+    (t, y, f): (f64, &StateVector, &StateVector),
+    g: f64,
+) -> Option<f64> {
+    let e = DIFFERENCE_STEP_S;
+    let slope = (event.value(t + e, &(y + f * e)) - event.value(t - e, &(y - f * e))) / (2.0 * e);
+    Some(-g / slope).filter(|step| step.is_finite())
 }
 
 /// The end of one step as the search starts from it: the derivative at the step's start is
@@ -233,7 +240,8 @@ pub fn locate_first(
             )
         })
         .collect();
-    if changing.is_empty() {
+    let watches_excursions = events.iter().any(|e| e.excursion_component().is_some());
+    if changing.is_empty() && !watches_excursions {
         return Ok(None);
     }
     let (pa, fa) = with_derivative(StepPoint { f: fa, ..a }, dynamics, &mut stepper.stats);
@@ -244,16 +252,33 @@ pub fn locate_first(
         b: pb,
         fb,
     };
-    let mut order: Vec<(usize, Option<f64>)> = changing
+    // Each search: the event, its first trial, and where its bracket ends (the step's end,
+    // or the peak of an excursion that comes back inside the step).
+    let mut order: Vec<(usize, Option<f64>, f64)> = changing
         .iter()
-        .map(|&i| (i, hermite.crossing(events[i], a.t, b.t)))
+        .map(|&i| (i, hermite.crossing(events[i], a.t, b.t), b.t))
+        .chain(
+            excursions(events, &changing, &hermite)
+                .map(|(i, peak)| (i, hermite.crossing(events[i], a.t, peak), peak)),
+        )
         .collect();
-    order.sort_by(|x, y| x.1.unwrap_or(b.t).total_cmp(&y.1.unwrap_or(b.t)));
+    if order.is_empty() {
+        return Ok(None);
+    }
+    order.sort_by(|x, y| x.1.unwrap_or(x.2).total_cmp(&y.1.unwrap_or(y.2)));
     let mut best: Option<Located> = None;
-    for (index, first) in order {
+    for (index, first, search_end) in order {
         let event = events[index];
         let ga = at_start[index];
         let (mut end, mut g_end, mut y_end) = (b.t, event.value(b.t, &b.y), b.y);
+        if search_end < b.t {
+            // An excursion: the exact state at its peak must confirm the crossing.
+            let (y_peak, _) = stepper.state_at(search_end)?;
+            (end, g_end, y_end) = (search_end, event.value(search_end, &y_peak), y_peak);
+            if !crosses(ga, g_end, event.direction()) {
+                continue;
+            }
+        }
         // An earlier event found already bounds the search.
         if let Some(found) = &best {
             let g_found = event.value(found.time_s, &found.state);
@@ -281,8 +306,30 @@ pub fn locate_first(
     }))
 }
 
+/// The functions among `events` that do not change sign over the step (not in `changing`)
+/// but whose interpolant crosses their threshold and comes back ([`excursion`]), with the
+/// time of the excursion's peak.
+fn excursions<'e>(
+    events: &'e [&dyn EventFunction],
+    changing: &'e [usize],
+    hermite: &'e Hermite,
+) -> impl Iterator<Item = (usize, f64)> + 'e {
+    let (a, b) = (
+        (hermite.a.t, &hermite.a.y, &hermite.fa),
+        (hermite.b.t, &hermite.b.y, &hermite.fb),
+    );
+    (0..events.len())
+        .filter(|i| !changing.contains(i))
+        .filter_map(move |i| {
+            let (component, threshold) = events[i].excursion_component()?;
+            Some((i, excursion(a, b, component, threshold)?))
+        })
+}
+
 /// Shrink the bracket [`a`, `b`] of one event's crossing with exact trial states, starting
-/// from the trial `first`; returns the bracket's after-crossing end and its state.
+/// from the trial `first`; returns the bracket's after-crossing end and its state. An event
+/// that settles for less ([`EventFunction::settle_within_s`]) stops at the first exact state
+/// past its crossing whose Newton step puts the root no more than that before it.
 fn bracket(
     stepper: &mut Stepper<'_>,
     event: &dyn EventFunction,
@@ -295,7 +342,9 @@ fn bracket(
     let mut kept_side = 0i8;
     // Far from t = 0 the bracket cannot shrink below a few ulps of t.
     let tolerance = EVENT_TIME_TOLERANCE_S.max(4.0 * f64::EPSILON * b.abs());
-    let mut trial = first;
+    let settle = event.settle_within_s();
+    // An event that settles for a state just past its crossing aims just past it.
+    let mut trial = first.map(|t| t + 0.5 * settle.unwrap_or(0.0));
     for _ in 0..MAX_ITERATIONS {
         if hi.0 - lo.0 <= tolerance {
             break;
@@ -311,6 +360,12 @@ fn bracket(
             yb = y;
         }
         if g == 0.0 {
+            break;
+        }
+        if let (Some(within), true, Some(f)) = (settle, past, f)
+            && newton_step(event, (t, &y, &f), g)
+                .is_some_and(|step| (-within..=0.0).contains(&step))
+        {
             break;
         }
         trial = f.and_then(|f| newton_trial(event, (t, &y, &f), g, past, tolerance));

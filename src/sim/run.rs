@@ -20,6 +20,7 @@ use super::integrate::{EventFunction, Leg, LegFailure, SolverStats, Stop, integr
 use super::locate::{Located, locate_first};
 use super::record::{EventRecord, PhaseEnd, Sample, Trajectory};
 use super::watch::{Role, Watch};
+use crate::atmosphere::Piece;
 use crate::guidance::{self, Mode, Switch, pitch_over, schedule};
 use crate::propulsion::{Segment, ThrustProgram};
 use crate::scenario::{EndCondition, Phase, PitchOver, Scenario, event_names};
@@ -212,13 +213,32 @@ impl<'a> Runner<'a> {
         self.fail(phase, f.time_s, state, f.reason)
     }
 
+    /// The right-hand side at time `t` in `mode`, over the whole atmosphere's profile (for
+    /// single states: samples, probes of the flight condition).
     fn dynamics(&self, mode: Mode, t: f64) -> Dynamics<'a> {
         Dynamics {
             environment: self.environment,
+            air: Piece::whole(self.environment.atmosphere),
             mode,
             segment: self.engine.segment_at(t),
             scaling: self.scaling,
             schedule: self.schedule,
+        }
+    }
+
+    /// The right-hand side of a leg that starts at (`t`, `y`) in `mode`: in the piece of the
+    /// atmosphere's profile the flight is in there, or departs into from a breakpoint.
+    fn leg_dynamics(&self, mode: Mode, (t, y): (f64, &StateVector)) -> Dynamics<'a> {
+        let s = self.scaling.to_state(y);
+        let climbing = s.velocity_m_s * s.flight_path_angle_rad.sin() > 0.0;
+        Dynamics {
+            air: Piece::at(
+                self.environment.atmosphere,
+                s.altitude_m,
+                climbing,
+                self.environment.aerodynamics.reads_temperature(),
+            ),
+            ..self.dynamics(mode, t)
         }
     }
 

@@ -1,7 +1,7 @@
 //! What a leg watches: each function whose sign change stops the integrator, tagged with
 //! what its crossing means.
 
-use super::dynamics::{Dynamics, StateVector};
+use super::dynamics::{Dynamics, LENGTH_SCALE_M, StateVector};
 use super::integrate::EventFunction;
 use crate::guidance::{Switch, SwitchValue};
 use crate::scenario::{Direction, EndCondition, Phase, Watched, event_names};
@@ -50,7 +50,7 @@ impl EventFunction for Watch<'_> {
                     Watched::VerticalVelocity => s.velocity_m_s * s.flight_path_angle_rad.sin(),
                     Watched::FlightPathAngleMagnitude => s.flight_path_angle_rad.abs(),
                     Watched::Mach => {
-                        let ambient = self.dynamics.environment.atmosphere.ambient(s.altitude_m);
+                        let ambient = self.dynamics.air.ambient(s.altitude_m);
                         s.velocity_m_s.abs() / ambient.speed_of_sound_m_s
                     }
                 };
@@ -65,12 +65,43 @@ impl EventFunction for Watch<'_> {
     fn direction(&self) -> Direction {
         self.direction
     }
+    /// A bound of the leg's piece of the atmosphere is watched for excursions too: past it
+    /// the leg evaluates its piece's continued formulas, so a step that crosses it and comes
+    /// back must not go unseen.
+    fn excursion_component(&self) -> Option<(usize, f64)> {
+        match (self.role, self.probe) {
+            (
+                Role::Breakpoint,
+                Probe::Quantity {
+                    watched: Watched::Altitude,
+                    value,
+                },
+            ) => Some((ALTITUDE_COMPONENT, value / LENGTH_SCALE_M)),
+            _ => None,
+        }
+    }
+    /// A bound of the leg's piece of the atmosphere, or any other breakpoint, is a change of
+    /// formulas, not an event anyone reads: a state up to [`BREAKPOINT_SETTLE_S`] past it
+    /// will do.
+    fn settle_within_s(&self) -> Option<f64> {
+        (self.role == Role::Breakpoint).then_some(BREAKPOINT_SETTLE_S)
+    }
 }
+
+/// How far past a breakpoint the next leg may start, s. Over that time the leg flies the
+/// previous piece's formulas continued (`atmosphere::Piece`): at 8 km/s and the largest jump
+/// in slope of the profiles (6.5 K/km in temperature), the state moves by about 1e-12 of its
+/// scale. Other events are located to 1e-10 s.
+pub const BREAKPOINT_SETTLE_S: f64 = 1e-6;
+
+/// The altitude's index in the scaled state vector ([`StateVector`]).
+const ALTITUDE_COMPONENT: usize = 1;
 
 /// Everything a leg of `phase` watches under `dynamics`: the phase's crossing conditions,
 /// the ground (unless the phase ends on `impact` itself), a loop (theta past 90 deg, in a
 /// phase that is not vertical), the guidance mode's `switches`, the Mach numbers at which
-/// the phase's schedule has a kink and the atmosphere's breakpoints, in that order (the first of simultaneous crossings
+/// the phase's schedule has a kink and the bounds of the leg's piece of the atmosphere's
+/// profile (the breakpoints it can cross first), in that order (the first of simultaneous crossings
 /// wins).
 pub fn watch_list<'a>(
     phase: &Phase,
@@ -126,8 +157,7 @@ pub fn watch_list<'a>(
             .iter()
             .map(|&mach| quantity(Watched::Mach, mach, Direction::Either, Role::Breakpoint)),
     );
-    let breakpoints = dynamics.environment.atmosphere.breakpoints_m();
-    list.extend(breakpoints.into_iter().map(|altitude| {
+    list.extend(dynamics.air.bounds().map(|altitude| {
         quantity(
             Watched::Altitude,
             altitude,

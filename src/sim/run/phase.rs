@@ -89,7 +89,7 @@ impl Runner<'_> {
         flight: &mut PhaseFlight,
     ) -> Result<Option<PhaseEnd>, Box<SimError>> {
         let phase = &self.sc.phases[k];
-        let dynamics = self.dynamics(flight.mode, flight.t);
+        let dynamics = self.leg_dynamics(flight.mode, (flight.t, &flight.y));
         let (t_stop, timed) = next_timed_stop(self.engine, phase, start, flight.t);
         let switches = match flight.pitching {
             Some((pitch_over, turn)) => pitch_over::switches(&pitch_over, turn, flight.mode),
