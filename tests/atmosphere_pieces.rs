@@ -2,6 +2,7 @@
 //! steps before a layer base are not rejected one after another, results converge with the
 //! tolerance, and a step that crosses a layer base and comes back is still seen.
 
+#[allow(dead_code)] // each test binary uses some of the shared helpers
 mod common;
 
 use common::{fly, scenario};
@@ -44,7 +45,10 @@ fn a_flight_through_the_layers_rejects_few_steps() {
     let t = fly(&scenario(&constant_drag_vertical("{}", TO_IMPACT)));
     let (accepted, rejected) = steps(&t);
     assert!(accepted > 50, "{accepted}");
-    assert!(10 * rejected <= accepted, "{rejected} rejected for {accepted}");
+    assert!(
+        10 * rejected <= accepted,
+        "{rejected} rejected for {accepted}"
+    );
 }
 
 /// The apogee at rtol = atol = 1e-10, 1e-11 and 1e-12 agrees within 10 micrometres (5.5
@@ -99,7 +103,9 @@ phases:
             .altitude_m;
         speed = (speed * speed + 2.0 * 9.80665 * (target - reached)).sqrt();
     }
-    let apogee = common::event(&shot(speed, "apogee"), "apogee").state.altitude_m;
+    let apogee = common::event(&shot(speed, "apogee"), "apogee")
+        .state
+        .altitude_m;
     assert!((apogee - target).abs() < 0.1, "{apogee} against {target}");
     let t = shot(speed, "{ time: 20 s }");
     let near_base: Vec<f64> = (t.samples.iter())

@@ -236,7 +236,9 @@ def time_wingrange(scenario, copies, repeats, scratch):
         reports = scratch / "reports"
         shutil.rmtree(reports, ignore_errors=True)
         t0 = time.perf_counter()
-        subprocess.run([str(WINGRANGE), "run", "--jobs", "1", "--reports", str(reports), str(folder)],
+        # The copies include the bundled propulsion file, outside their scratch folder.
+        subprocess.run([str(WINGRANGE), "run", "--jobs", "1", "--allow-outside-tree",
+                        "--reports", str(reports), str(folder)],
                        cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
         per.append((time.perf_counter() - t0) / copies)
     return statistics.median(per)

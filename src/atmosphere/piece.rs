@@ -21,6 +21,7 @@ use super::AtmosphereModel;
 use super::naca1925::{Z_ISOTHERMAL_M, naca1925_layer};
 use super::us1976_lower::{self, WeightPiece};
 use super::{Ambient, us1976_tables};
+use std::sync::OnceLock;
 
 /// Farthest past a piece's bounds its formulas are continued, m; beyond, the model itself.
 /// (Every layer's formulas stay physical over 10 km: the steepest lapse, 6.5 K/km, moves a
@@ -83,7 +84,7 @@ impl Piece {
         climbing: bool,
         temperature_read: bool,
     ) -> Piece {
-        let breakpoints = model.breakpoints_read_m(temperature_read);
+        let breakpoints = breakpoints(model, temperature_read);
         let below = breakpoints
             .iter()
             .filter(|&&b| {
@@ -127,6 +128,19 @@ impl Piece {
             _ => self.model.ambient(altitude_m),
         }
     }
+}
+
+/// [`AtmosphereModel::breakpoints_read_m`], built once per process for each model and
+/// reading (a leg chooses its piece from them).
+fn breakpoints(model: AtmosphereModel, temperature_read: bool) -> &'static [f64] {
+    static LISTS: [[OnceLock<Vec<f64>>; 2]; 3] = [const { [const { OnceLock::new() }; 2] }; 3];
+    let index = match model {
+        AtmosphereModel::UsStandard1976 => 0,
+        AtmosphereModel::Naca1925 => 1,
+        AtmosphereModel::Vacuum => 2,
+    };
+    LISTS[index][usize::from(temperature_read)]
+        .get_or_init(|| model.breakpoints_read_m(temperature_read))
 }
 
 /// The formulas of `model` between the breakpoints `lower_m` and `upper_m`, read at a point

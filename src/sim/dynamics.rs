@@ -120,6 +120,15 @@ pub struct Dynamics<'a> {
 }
 
 impl Dynamics<'_> {
+    /// Whether the right-hand side reads the time, not only the state: a schedule of more
+    /// than one node in time since the phase began (a pitch program or an incidence schedule
+    /// by `elapsed`; one node is a constant).
+    pub fn depends_on_time(&self) -> bool {
+        self.schedule.is_some_and(|p| {
+            p.schedule.axis == crate::scenario::ScheduleAxis::Elapsed && p.schedule.at.len() > 1
+        })
+    }
+
     /// The flight condition guidance reads at time `t`, state `s`, with the ambient air.
     pub fn flight(&self, t: f64, s: &State) -> (Flight, Ambient) {
         let env = &self.environment;

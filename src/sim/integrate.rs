@@ -8,6 +8,7 @@ use super::dynamics::{Dynamics, StateVector};
 use super::events::{crosses, departing_value, excursion};
 use crate::scenario::Direction;
 use crate::scenario::{Method, SolverSettings};
+use nalgebra::SVector;
 use ode_solvers::{Dop853, Dopri5, OutputType, System};
 
 /// A function of time and state whose sign change is an event.
@@ -172,6 +173,44 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
     }
 }
 
+/// The state with the time appended, tau = t: the autonomous form of a right-hand side that
+/// reads the time, dy/dt = f(tau, y), dtau/dt = 1.
+type TimedVector = SVector<f64, 7>;
+
+/// A watcher that integrates the autonomous form ([`TimedVector`]). ode_solvers 0.6.2's
+/// DOP853 evaluates its 12th stage at the step's start instead of its end (the node c_12 is
+/// 0 in its tableau, where Hairer's DOP853 and scipy have 1: srenevey/ode-solvers pull
+/// request 42, open). An autonomous system never reads that time, so it is unaffected; one
+/// that reads the time loses the method's order: the A-4's pitch program took 19,555 steps
+/// of about 2 ms in its 50 s powered phase, against Dopri5's 105. Integrated in the
+/// autonomous form the right-hand side reads tau, which the stages carry correctly; tau's
+/// own error estimate is zero (every stage of dtau/dt is 1).
+struct Timed<'a, 'b>(Watcher<'a, 'b>);
+
+impl Timed<'_, '_> {
+    fn state(y: &StateVector, t: f64) -> TimedVector {
+        TimedVector::from_fn(|i, _| if i < 6 { y[i] } else { t })
+    }
+
+    fn strip(y: &TimedVector) -> StateVector {
+        StateVector::from_fn(|i, _| y[i])
+    }
+}
+
+impl System<f64, TimedVector> for Timed<'_, '_> {
+    fn system(&self, _t: f64, y: &TimedVector, dy: &mut TimedVector) {
+        let mut d = StateVector::zeros();
+        self.0
+            .dynamics
+            .vector_derivative(y[6], &Timed::strip(y), &mut d);
+        *dy = Timed::state(&d, 1.0);
+    }
+
+    fn solout(&mut self, t: f64, y: &TimedVector, dy: &TimedVector) -> bool {
+        self.0.solout(t, &Timed::strip(y), &Timed::strip(dy))
+    }
+}
+
 /// Step-size controller constants of one method: safety factor, stabilisation parameter
 /// beta, and the bounds of the step-size ratio.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -273,13 +312,13 @@ pub fn integrate_leg(
     let h_max = settings.max_step_s.min(t1 - t0);
     let c = Controller::of(settings.method);
     macro_rules! run {
-        ($solver:ident) => {{
+        ($solver:ident, $system:expr, $y0:expr) => {{
             let mut solver = $solver::from_param(
-                watcher,
+                $system,
                 t0,
                 t1,
                 0.0,
-                y0,
+                $y0,
                 settings.rtol,
                 settings.atol,
                 c.safety,
@@ -297,8 +336,12 @@ pub fn integrate_leg(
         }};
     }
     let (outcome, times, states) = match settings.method {
-        Method::Dop853 => run!(Dop853),
-        Method::Dopri5 => run!(Dopri5),
+        Method::Dop853 if dynamics.depends_on_time() => {
+            let (outcome, times, timed) = run!(Dop853, Timed(watcher), Timed::state(&y0, t0));
+            (outcome, times, timed.iter().map(Timed::strip).collect())
+        }
+        Method::Dop853 => run!(Dop853, watcher, y0),
+        Method::Dopri5 => run!(Dopri5, watcher, y0),
     };
     let stats = outcome.map_err(|e| {
         let mut failure = LegFailure::from_solver(e, settings);
