@@ -3,6 +3,12 @@
 //! serde-saphyr parses (duplicate keys are errors; alias expansion is budgeted) and
 //! serde_path_to_error tracks the field path to the failing value.
 
+mod collect;
+mod extent;
+mod recover;
+
+pub use collect::Collected;
+
 use super::diagnostic::{Diagnostic, InputError};
 use crate::files::{self, ReadError};
 use serde::de::DeserializeOwned;
@@ -58,54 +64,36 @@ pub fn read_text(file: &Path) -> Result<String, InputError> {
     Ok(text)
 }
 
-/// Deserialize YAML `text` (the contents of `file`) as a `T`. A quantity that cannot be read
-/// (a unit unknown, missing or of the wrong kind) does not stop the file: it is reported, a
-/// placeholder of the right kind takes its place and the file is read again, so every such
-/// error is reported together (up to 50, in files up to 256 KiB); any other
-/// error ends the reading.
+/// Deserialize YAML `text` (the contents of `file`) as a `T`. An error does not stop the
+/// file when the reading can be got past it (`recover`: an unreadable quantity, an unknown
+/// key or name, a value of the wrong type, a list item missing a field): every such error is
+/// reported together, in the order of the file (up to 50, in files up to 256 KiB). A syntax
+/// error, and an error nothing gets past, end the reading.
 pub fn parse_str<T: DeserializeOwned>(file: &Path, text: &str) -> Result<T, InputError> {
+    let collected = parse_collected(file, text)?;
+    match collected.value {
+        Some(value) if collected.diagnostics.is_empty() => Ok(value),
+        _ => Err(InputError {
+            diagnostics: collected.diagnostics,
+        }),
+    }
+}
+
+/// [`parse_str`], keeping the value read past the errors (placeholders in place of what
+/// could not be read, entries set aside) beside them: what a scenario's included files are
+/// found from when the scenario has errors of its own. Only an empty file is an `Err`.
+pub fn parse_collected<T: DeserializeOwned>(
+    file: &Path,
+    text: &str,
+) -> Result<Collected<T>, InputError> {
     let only_comments = text
         .lines()
         .all(|l| l.trim().is_empty() || l.trim_start().starts_with('#'));
     if only_comments {
         return Err(Diagnostic::new(file, None, "", "the file is empty".to_string()).into());
     }
-    let mut found: Vec<Diagnostic> = Vec::new();
-    let mut current = text.to_string();
-    let mut edits: Vec<Placeholder> = Vec::new();
-    loop {
-        let failure = match parse_once::<T>(&current) {
-            Ok(value) if found.is_empty() => return Ok(value),
-            Ok(_) => break,
-            Err(failure) => failure,
-        };
-        let mut d = Diagnostic::new(file, failure.location, &failure.path, failure.message);
-        let (line, column) = (d.line, d.column);
-        d.column = original_column(&edits, line, column);
-        d.snippet = snippet(text, d.line, d.column);
-        let quantity = is_quantity_error(&d.message);
-        let example = example_of(&d.message);
-        found.push(d);
-        if !quantity || found.len() >= MAX_VALUE_ERRORS || text.len() > MAX_REREAD_BYTES {
-            break;
-        }
-        match placeholder::<T>(&current, line, column, example.as_deref()) {
-            Some((patched, edit)) => {
-                current = patched;
-                edits.push(edit);
-            }
-            None => break,
-        }
-    }
-    Err(InputError { diagnostics: found })
+    Ok(collect::collect(file, text))
 }
-
-/// Most unreadable quantities reported from one file before the reading stops.
-const MAX_VALUE_ERRORS: usize = 50;
-
-/// Largest file read again after an unreadable quantity, bytes (each reading after one tries
-/// a few placeholders; a hand-written scenario is a few kilobytes).
-const MAX_REREAD_BYTES: usize = 256 * 1024;
 
 /// One failed reading: where, the field path, and the message.
 struct Failure {
@@ -129,122 +117,6 @@ fn parse_once<T: DeserializeOwned>(text: &str) -> Result<T, Failure> {
         path: field_path,
         message: message_of(&e),
     })
-}
-
-/// Whether `message` is a quantity that could not be read (units' messages), which a
-/// placeholder can stand in for.
-fn is_quantity_error(message: &str) -> bool {
-    [
-        "unit",
-        "does not start with a number",
-        "is not a finite number",
-        "e.g. '",
-    ]
-    .iter()
-    .any(|m| message.contains(m))
-}
-
-/// The example a units message gives of the expected kind (`e.g. '35 ft'`).
-fn example_of(message: &str) -> Option<String> {
-    let rest = &message[message.find("e.g. '")? + 6..];
-    Some(rest[..rest.find('\'')?].to_string())
-}
-
-/// A placeholder written over a scalar: at `line`, from `column`, `delta` characters longer
-/// than what it replaced.
-struct Placeholder {
-    line: u64,
-    column: u64,
-    delta: i64,
-}
-
-/// The column in the original text of `column` on `line` of the text with `edits` applied.
-fn original_column(edits: &[Placeholder], line: u64, column: u64) -> u64 {
-    edits.iter().rev().fold(column, |c, e| {
-        if e.line == line && c > e.column {
-            c.saturating_add_signed(-e.delta)
-        } else {
-            c
-        }
-    })
-}
-
-/// `text` with the scalar at (`line`, `column`) replaced by a quantity that reads there: the
-/// message's example, else the scalar's number in an SI unit of some kind, whichever makes
-/// the error at that place go away; `None` when none does.
-fn placeholder<T: DeserializeOwned>(
-    text: &str,
-    line: u64,
-    column: u64,
-    example: Option<&str>,
-) -> Option<(String, Placeholder)> {
-    let index = usize::try_from(line).ok()?.checked_sub(1)?;
-    let lines: Vec<&str> = text.split('\n').collect();
-    let target = lines.get(index)?;
-    let start = usize::try_from(column).ok()?.checked_sub(1)?;
-    let chars: Vec<char> = target.chars().collect();
-    let rest: String = chars.get(start..)?.iter().collect();
-    let scalar = scalar_at(&rest);
-    let number = leading_number(scalar.trim_matches(['\'', '"']));
-    let candidates = example.map(str::to_string).into_iter().chain(
-        [
-            "m", "s", "kg", "N", "Pa", "m^2", "kg/s", "m/s", "m/s^2", "deg", "N s",
-        ]
-        .iter()
-        .map(|u| format!("{number} {u}")),
-    );
-    for candidate in candidates {
-        let head: String = chars[..start].iter().collect();
-        let tail = &rest[scalar.len()..];
-        let mut patched: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
-        patched[index] = format!("{head}{candidate}{tail}");
-        let patched = patched.join("\n");
-        let same_place = match parse_once::<T>(&patched) {
-            Ok(_) => false,
-            Err(f) => f
-                .location
-                .is_some_and(|l| l.line() == line && l.column() == column),
-        };
-        if !same_place {
-            let delta = candidate.chars().count() as i64 - scalar.chars().count() as i64;
-            return Some((
-                patched,
-                Placeholder {
-                    line,
-                    column,
-                    delta,
-                },
-            ));
-        }
-    }
-    None
-}
-
-/// The scalar at the start of `rest`: a quoted text to its closing quote, else up to a flow
-/// separator (`,`, `}`, `]`), a comment or the end of the line, without trailing spaces.
-fn scalar_at(rest: &str) -> &str {
-    if let Some(quote) = rest.chars().next().filter(|c| *c == '\'' || *c == '"') {
-        return match rest[1..].find(quote) {
-            Some(k) => &rest[..k + 2],
-            None => rest,
-        };
-    }
-    let end = rest.find([',', '}', ']', '#']).unwrap_or(rest.len());
-    rest[..end].trim_end()
-}
-
-/// The number a scalar starts with (`35` of `35 furlong`, `2.5` of `2.5ft`), or `1`.
-fn leading_number(scalar: &str) -> String {
-    let candidate: String = scalar
-        .chars()
-        .take_while(|c| c.is_ascii_digit() || "+-.eE".contains(*c))
-        .collect();
-    (0..=candidate.len())
-        .rev()
-        .map(|k| &candidate[..k])
-        .find(|n| n.parse::<f64>().is_ok_and(f64::is_finite))
-        .unwrap_or("1")
-        .to_string()
 }
 
 /// Values (lists, maps, scalars) and parser events a file may hold: enough for the densest
@@ -315,6 +187,12 @@ fn message_of(e: &serde_saphyr::Error) -> String {
     }
     if message == "expected mapping start" {
         return "expected a map of `key: value` entries here".into();
+    }
+    if message == "invalid floating point" {
+        return "expected a number here".into();
+    }
+    if message == "expected string scalar" {
+        return "expected a text here, not a list or a map".into();
     }
     message
 }

@@ -81,8 +81,32 @@ pub fn load_edited(
     edit: Edit<'_>,
 ) -> Result<Scenario, InputError> {
     let text = edit(file, yaml::read_text(file)?)?;
-    let raw: raw::ScenarioFile = yaml::parse_str(file, &text)?;
-    build(file, raw, options, edit)
+    parse_and_build(file, &text, options, edit)
+}
+
+/// Parse scenario `text` (of `file`) and build it. When the scenario has type errors that
+/// the reading got past, its included files are still read and checked, so their problems
+/// are reported with the scenario's; the scenario's own semantic problems are not (they
+/// would be judged on the placeholders and set-aside entries the reading put in, not on the
+/// file as written), and are found once its type errors are fixed.
+fn parse_and_build(
+    file: &Path,
+    text: &str,
+    options: &LoadOptions,
+    edit: Edit<'_>,
+) -> Result<Scenario, InputError> {
+    let collected = yaml::parse_collected::<raw::ScenarioFile>(file, text)?;
+    let mut diagnostics = collected.diagnostics;
+    let Some(raw) = collected.value else {
+        return Err(InputError { diagnostics });
+    };
+    if diagnostics.is_empty() {
+        return build(file, raw, options, edit);
+    }
+    if let Err(e) = build(file, raw, options, edit) {
+        diagnostics.extend(e.diagnostics.into_iter().filter(|d| d.file != file));
+    }
+    Err(InputError { diagnostics })
 }
 
 /// Read and validate a vehicle file on its own.
@@ -101,10 +125,9 @@ pub fn load_program(file: &Path, propellant_kg: Option<f64>) -> Result<ThrustPro
 /// Parse and validate scenario `text` as if read from `file` (files it names are resolved
 /// relative to `file`'s folder).
 pub fn load_str(file: &Path, text: &str) -> Result<Scenario, InputError> {
-    let raw: raw::ScenarioFile = yaml::parse_str(file, text)?;
-    build(
+    parse_and_build(
         file,
-        raw,
+        text,
         &LoadOptions::confined_to_current_dir(),
         &unedited,
     )

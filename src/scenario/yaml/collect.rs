@@ -1,0 +1,108 @@
+//! Reading a file on past its errors: each error is reported, an edit of the text gets past
+//! it (`super::recover`) and the text is read again, until it reads, an error cannot be got
+//! past, or a bound is reached. The diagnostics are placed in the file as written (columns
+//! mapped back over the placeholders, list indices over the items set aside) and sorted in
+//! the order of the file.
+
+use super::recover::{self, Placeholder, Work};
+use super::{Failure, parse_once, snippet};
+use crate::scenario::diagnostic::Diagnostic;
+use serde::de::DeserializeOwned;
+use std::path::Path;
+
+/// Most errors reported from one file before the reading stops.
+pub(super) const MAX_VALUE_ERRORS: usize = 50;
+
+/// Largest file read again after an error, bytes (a hand-written scenario is a few
+/// kilobytes); a larger file stops at its first error.
+pub(super) const MAX_REREAD_BYTES: usize = 256 * 1024;
+
+/// What one reading of a file found: the value, when the text (as edited past its errors)
+/// reads, and every error, in the order of the file.
+pub struct Collected<T> {
+    pub value: Option<T>,
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// The edits made so far to read on, to map places back to the text as written.
+#[derive(Default)]
+struct Edits {
+    placeholders: Vec<Placeholder>,
+    removed_items: Vec<(String, usize)>,
+}
+
+impl Edits {
+    /// The column in the original text of `column` on `line` of the edited text.
+    fn original_column(&self, line: u64, column: u64) -> u64 {
+        self.placeholders.iter().rev().fold(column, |c, e| {
+            if e.line == line && c > e.column {
+                c.saturating_add_signed(-e.delta)
+            } else {
+                c
+            }
+        })
+    }
+
+    /// `path` in the file as written: an index of a list after an item set aside counts it
+    /// (`phases[1]` is `phases[2]` when `phases[0]` was set aside).
+    fn original_path(&self, path: &str) -> String {
+        self.removed_items
+            .iter()
+            .rev()
+            .fold(path.to_string(), |p, (list, index)| {
+                let Some(rest) = p.strip_prefix(&format!("{list}[")) else {
+                    return p;
+                };
+                let Some((n, tail)) = rest.split_once(']') else {
+                    return p;
+                };
+                match n.parse::<usize>() {
+                    Ok(n) if n >= *index => format!("{list}[{}]{tail}", n + 1),
+                    _ => p,
+                }
+            })
+    }
+}
+
+/// Read `text` (the contents of `file`) as a `T`, reporting every error that can be read
+/// past (up to [`MAX_VALUE_ERRORS`], in files up to [`MAX_REREAD_BYTES`]).
+pub fn collect<T: DeserializeOwned>(file: &Path, text: &str) -> Collected<T> {
+    let mut found: Vec<Diagnostic> = Vec::new();
+    let mut current = text.to_string();
+    let mut edits = Edits::default();
+    let mut work = Work {
+        left: recover::MAX_RECOVERY_WORK,
+    };
+    let value = loop {
+        let failure = match parse_once::<T>(&current) {
+            Ok(value) => break Some(value),
+            Err(failure) => failure,
+        };
+        found.push(diagnostic(file, text, &failure, &edits));
+        if found.len() >= MAX_VALUE_ERRORS || text.len() > MAX_REREAD_BYTES {
+            break None;
+        }
+        match recover::recover::<T>(&current, &failure, &mut work) {
+            Some(edit) => {
+                current = edit.text;
+                edits.placeholders.push(edit.placeholder);
+                edits.removed_items.extend(edit.removed_item);
+            }
+            None => break None,
+        }
+    };
+    found.sort_by_key(|d| (d.line == 0, d.line, d.column));
+    Collected {
+        value,
+        diagnostics: found,
+    }
+}
+
+/// The diagnostic of `failure` in the text as written.
+fn diagnostic(file: &Path, text: &str, failure: &Failure, edits: &Edits) -> Diagnostic {
+    let path = edits.original_path(&failure.path);
+    let mut d = Diagnostic::new(file, failure.location, &path, failure.message.clone());
+    d.column = edits.original_column(d.line, d.column);
+    d.snippet = snippet(text, d.line, d.column);
+    d
+}
