@@ -35,8 +35,11 @@ const KNOWN_ACCEPTED: &[&str] = &[];
 /// loader collects every semantic problem instead of stopping at the first).
 const DIAGNOSTIC_COUNTS: &[(&str, usize)] = &[
     ("audit-needs-what-the-vehicle-lacks", 4),
+    ("included-vehicle-with-type-errors", 3),
+    ("list-map-unknown-key-and-unit", 3),
     ("several-semantic-problems", 5),
     ("several-unit-errors", 4),
+    ("three-unknown-keys", 3),
 ];
 
 /// The corpus files, sorted, outside `includes/`.

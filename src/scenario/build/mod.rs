@@ -86,9 +86,10 @@ pub fn load_edited(
 
 /// Parse scenario `text` (of `file`) and build it. When the scenario has type errors that
 /// the reading got past, its included files are still read and checked, so their problems
-/// are reported with the scenario's; the scenario's own semantic problems are not (they
-/// would be judged on the placeholders and set-aside entries the reading put in, not on the
-/// file as written), and are found once its type errors are fixed.
+/// are reported with the scenario's. The scenario's own semantic problems are reported with
+/// them only when its only errors were keys no file has (set aside, the file means what it
+/// says); after any other error they would be judged on the placeholders the reading put in,
+/// not on the file as written, and are found once its type errors are fixed.
 fn parse_and_build(
     file: &Path,
     text: &str,
@@ -103,8 +104,9 @@ fn parse_and_build(
     if diagnostics.is_empty() {
         return build(file, raw, options, edit);
     }
+    let own = collected.meaning_kept;
     if let Err(e) = build(file, raw, options, edit) {
-        diagnostics.extend(e.diagnostics.into_iter().filter(|d| d.file != file));
+        diagnostics.extend(e.diagnostics.into_iter().filter(|d| own || d.file != file));
     }
     Err(InputError { diagnostics })
 }
@@ -219,6 +221,14 @@ fn near_file(target: &Path) -> String {
     }
 }
 
+/// A file's value as included: the value, the file it was read from, and the problems its
+/// reading got past (a key no file has, set aside: the value means what the file says).
+struct Included<T> {
+    value: T,
+    file: PathBuf,
+    found: Vec<Diagnostic>,
+}
+
 /// The inline value, or the parsed contents of the named file.
 fn include<T: serde::de::DeserializeOwned>(
     c: &mut Collector,
@@ -226,19 +236,39 @@ fn include<T: serde::de::DeserializeOwned>(
     field: Spanned<IncludeOr<T>>,
     path: &str,
     edit: Edit<'_>,
-) -> Result<Option<(T, PathBuf)>, InputError> {
-    match field.value {
-        IncludeOr::Inline(value) => Ok(Some((value, from.to_path_buf()))),
-        IncludeOr::File(name) => match resolve(c, from, &name, field.referenced, path) {
-            Some(target) => {
-                let text = edit(&target, yaml::read_text(&target)?)?;
-                match yaml::parse_str(&target, &text) {
-                    Ok(value) => Ok(Some((value, target))),
-                    Err(e) => Err(included_as(e, path, (from, field.referenced), &text)),
-                }
-            }
-            None => Ok(None),
-        },
+) -> Result<Option<Included<T>>, InputError> {
+    let name = match field.value {
+        IncludeOr::Inline(value) => {
+            let file = from.to_path_buf();
+            let found = Vec::new();
+            return Ok(Some(Included { value, file, found }));
+        }
+        IncludeOr::File(name) => name,
+    };
+    let Some(target) = resolve(c, from, &name, field.referenced, path) else {
+        return Ok(None);
+    };
+    let text = edit(&target, yaml::read_text(&target)?)?;
+    let at = (from, field.referenced);
+    let collected =
+        yaml::parse_collected::<T>(&target, &text).map_err(|e| included_as(e, path, at, &text))?;
+    let found = collected.diagnostics;
+    match collected.value {
+        Some(value) if found.is_empty() || collected.meaning_kept => {
+            let found = included_as(InputError { diagnostics: found }, path, at, &text);
+            let found = found.diagnostics;
+            Ok(Some(Included {
+                value,
+                file: target,
+                found,
+            }))
+        }
+        _ => Err(included_as(
+            InputError { diagnostics: found },
+            path,
+            at,
+            &text,
+        )),
     }
 }
 
@@ -291,12 +321,11 @@ fn included_vehicle(
     edit: Edit<'_>,
     errors: &mut Vec<Diagnostic>,
 ) -> Option<Vehicle> {
-    let built = include(c, file, field, "vehicle", edit).and_then(|found| {
-        found
-            .map(|(v, vfile)| build_vehicle(&vfile, prefix_for(file, &vfile, "vehicle"), v))
-            .transpose()
-    });
-    kept(built, errors)
+    let included = kept(include(c, file, field, "vehicle", edit), errors)?;
+    errors.extend(included.found);
+    let vfile = included.file;
+    let built = build_vehicle(&vfile, prefix_for(file, &vfile, "vehicle"), included.value);
+    kept(built.map(Some), errors)
 }
 
 /// The scenario's thrust program, inline or from the file it names; no `propulsion:` is a
@@ -315,15 +344,12 @@ fn included_program(
             segments: vec![],
         });
     };
-    let built = include(c, file, field, "propulsion", edit).and_then(|found| {
-        found
-            .map(|(p, pfile)| {
-                let prefix = prefix_for(file, &pfile, "propulsion");
-                build_program(&pfile, prefix, p, propellant_kg)
-            })
-            .transpose()
-    });
-    kept(built, errors)
+    let included = kept(include(c, file, field, "propulsion", edit), errors)?;
+    errors.extend(included.found);
+    let pfile = included.file;
+    let prefix = prefix_for(file, &pfile, "propulsion");
+    let built = build_program(&pfile, prefix, included.value, propellant_kg);
+    kept(built.map(Some), errors)
 }
 
 /// The scenario's name (its report folder's): as written, else the file's stem; refused

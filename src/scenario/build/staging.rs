@@ -124,13 +124,17 @@ fn included<R: serde::de::DeserializeOwned, T>(
     build: impl FnOnce(&std::path::Path, String, R) -> Result<T, crate::scenario::InputError>,
 ) -> Option<T> {
     match include(c, file, field, path, &unedited) {
-        Ok(Some((value, from))) => match build(&from, prefix_for(file, &from, path), value) {
-            Ok(v) => Some(v),
-            Err(e) => {
-                c.found.extend(e.diagnostics);
-                None
+        Ok(Some(included)) => {
+            c.found.extend(included.found);
+            let from = included.file;
+            match build(&from, prefix_for(file, &from, path), included.value) {
+                Ok(v) => Some(v),
+                Err(e) => {
+                    c.found.extend(e.diagnostics);
+                    None
+                }
             }
-        },
+        }
         Ok(None) => None,
         Err(e) => {
             c.found.extend(e.diagnostics);

@@ -22,6 +22,9 @@ pub(super) const MAX_REREAD_BYTES: usize = 256 * 1024;
 pub struct Collected<T> {
     pub value: Option<T>,
     pub diagnostics: Vec<Diagnostic>,
+    /// Every edit set aside a key no file has (or there was none): the value is the file's
+    /// as written, and its semantic problems are the file's own.
+    pub meaning_kept: bool,
 }
 
 /// The edits made so far to read on, to map places back to the text as written.
@@ -70,6 +73,7 @@ pub fn collect<T: DeserializeOwned>(file: &Path, text: &str) -> Collected<T> {
     let mut found: Vec<Diagnostic> = Vec::new();
     let mut current = text.to_string();
     let mut edits = Edits::default();
+    let mut meaning_kept = true;
     let mut work = Work {
         left: recover::MAX_RECOVERY_WORK,
     };
@@ -87,6 +91,7 @@ pub fn collect<T: DeserializeOwned>(file: &Path, text: &str) -> Collected<T> {
                 current = edit.text;
                 edits.placeholders.push(edit.placeholder);
                 edits.removed_items.extend(edit.removed_item);
+                meaning_kept &= edit.keeps_meaning;
             }
             None => break None,
         }
@@ -95,6 +100,7 @@ pub fn collect<T: DeserializeOwned>(file: &Path, text: &str) -> Collected<T> {
     Collected {
         value,
         diagnostics: found,
+        meaning_kept,
     }
 }
 

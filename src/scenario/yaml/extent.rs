@@ -63,10 +63,11 @@ impl Lines {
         p
     }
 
-    /// Whether `p` is inside a flow collection, and whether that collection is a list: the
-    /// open brackets before `p`, outside quoted scalars and comments.
-    pub fn flow_context(&self, p: Place) -> (bool, bool) {
-        let mut open: Vec<char> = Vec::new();
+    /// The innermost flow collection `p` is inside: the place of its open bracket, found
+    /// among the brackets before `p` outside quoted scalars and comments; `None` in block
+    /// context.
+    pub fn flow_opener(&self, p: Place) -> Option<Place> {
+        let mut open: Vec<Place> = Vec::new();
         let mut cursor = Place { line: 0, column: 0 };
         while cursor < p {
             let Some(c) = self.at(cursor) else {
@@ -81,7 +82,7 @@ impl Lines {
                 .checked_sub(1)
                 .and_then(|k| self.rows[cursor.line].get(k));
             match c {
-                '[' | '{' => open.push(c),
+                '[' | '{' => open.push(cursor),
                 ']' | '}' => {
                     open.pop();
                 }
@@ -97,7 +98,84 @@ impl Lines {
             }
             cursor.column += 1;
         }
-        (!open.is_empty(), open.last() == Some(&'['))
+        open.pop()
+    }
+
+    /// Whether `p` is in flow context.
+    fn in_flow(&self, p: Place) -> bool {
+        self.flow_opener(p).is_some()
+    }
+
+    /// Whether the entry `entry` shares its mapping with another entry (setting aside the
+    /// only entry of a map would leave an empty value, whose error is the edit's doing).
+    pub fn has_sibling(&self, entry: Span) -> bool {
+        match self.flow_opener(entry.start) {
+            Some(opener) => {
+                let end = self.flow_end(opener);
+                let mut cursor = Place {
+                    column: opener.column + 1,
+                    ..opener
+                };
+                while cursor < end {
+                    let outside = cursor < entry.start || cursor >= entry.end;
+                    match self.at(cursor) {
+                        None => {
+                            cursor = Place {
+                                line: cursor.line + 1,
+                                column: 0,
+                            }
+                        }
+                        Some(c) => {
+                            if outside && !" ,}]#".contains(c) {
+                                return true;
+                            }
+                            cursor.column += 1;
+                        }
+                    }
+                }
+                false
+            }
+            None => self.block_sibling(entry),
+        }
+    }
+
+    /// [`Lines::has_sibling`] in block context: a line below the entry, or above it, whose
+    /// key sits at the entry's key's column, with no line of the parent between.
+    fn block_sibling(&self, entry: Span) -> bool {
+        let column = entry.start.column;
+        let key_column = |line: usize| -> Option<(usize, usize)> {
+            let indent = self.indent(line)?;
+            let row = &self.rows[line];
+            let mut k = indent;
+            while starts_item(&row[k..]) {
+                k = (k + 1..row.len())
+                    .find(|&j| row[j] != ' ')
+                    .unwrap_or(row.len());
+            }
+            Some((indent, k))
+        };
+        let below = (entry.end.line + 1..self.rows.len()).find_map(key_column);
+        if below.is_some_and(|(indent, k)| indent == column && k == column) {
+            return true;
+        }
+        let first_on_line = self.rows[entry.start.line][..column]
+            .iter()
+            .all(|c| *c == ' ');
+        if !first_on_line {
+            return false;
+        }
+        for line in (0..entry.start.line).rev() {
+            let Some((indent, k)) = key_column(line) else {
+                continue;
+            };
+            if k == column {
+                return true;
+            }
+            if indent < column {
+                return false;
+            }
+        }
+        false
     }
 
     /// The place just after the quoted scalar opening at `p` (`''` is a quote inside a
@@ -208,7 +286,7 @@ impl Lines {
     pub fn scalar_span(&self, p: Place) -> Span {
         Span {
             start: p,
-            end: self.scalar_end(p, self.flow_context(p).0),
+            end: self.scalar_end(p, self.in_flow(p)),
         }
     }
 
@@ -225,7 +303,7 @@ impl Lines {
 
     /// Whether the scalar at `p` is a mapping key.
     pub fn is_key(&self, p: Place) -> bool {
-        self.colon_after(p, self.flow_context(p).0).is_some()
+        self.colon_after(p, self.in_flow(p)).is_some()
     }
 
     /// The end of the block that follows `line`: the later lines indented more than
@@ -248,7 +326,7 @@ impl Lines {
     /// The value node starting at `p`: a flow collection, a quoted or plain scalar, a block
     /// sequence (a `- ` item and its siblings) or a block mapping (a key and its siblings).
     pub fn node(&self, p: Place) -> Span {
-        let flow = self.flow_context(p).0;
+        let flow = self.in_flow(p);
         let c = self.at(p);
         let dash = c == Some('-')
             && matches!(
@@ -275,7 +353,7 @@ impl Lines {
     /// Where the value of the entry whose key starts at `key` begins: on the key's line after
     /// the `:`, else on the first more-indented line below; `None` for an empty value.
     pub fn value_of(&self, key: Place) -> Option<Place> {
-        let flow = self.flow_context(key).0;
+        let flow = self.in_flow(key);
         let colon = self.colon_after(key, flow)?;
         let here = self.skip_spaces(Place {
             column: colon.column + 1,
@@ -300,7 +378,7 @@ impl Lines {
     /// The mapping entry whose key starts at `key`: the key, its value and, in a flow
     /// mapping, the `,` after it.
     pub fn entry(&self, key: Place) -> Option<Span> {
-        let flow = self.flow_context(key).0;
+        let flow = self.in_flow(key);
         let colon = self.colon_after(key, flow)?;
         let value_end = self.value_of(key).map_or(
             Place {
@@ -369,8 +447,7 @@ impl Lines {
     /// The list item whose node starts at `p`: from its `- ` (on `p`'s line, or alone on
     /// the line above) to the item's end; in a flow list, the node and the `,` after it.
     pub fn list_item(&self, p: Place) -> Option<Span> {
-        let (flow, in_list) = self.flow_context(p);
-        if flow {
+        if let Some(opener) = self.flow_opener(p) {
             let end = self.node(p).end;
             let after = self.skip_spaces(end);
             let end = match self.at(after) {
@@ -380,7 +457,7 @@ impl Lines {
                 },
                 _ => end,
             };
-            return in_list.then_some(Span { start: p, end });
+            return (self.at(opener) == Some('[')).then_some(Span { start: p, end });
         }
         let row = self.rows.get(p.line)?;
         let before: String = row.get(..p.column)?.iter().collect();
@@ -469,10 +546,30 @@ mod tests {
     }
 
     #[test]
+    fn an_entry_alone_in_its_map_has_no_sibling() {
+        let lines = Lines::new(
+            "u: [ {altitude: 3}, {a: 1, b: 2} ]\nl:\n  - bogus: 1\n  - name: x\n    c: 2",
+        );
+        let alone = lines.entry(at(0, 6)).unwrap_or(Span {
+            start: at(0, 0),
+            end: at(0, 0),
+        });
+        assert!(!lines.has_sibling(alone));
+        let shared = lines.entry(at(0, 21)).unwrap_or(alone);
+        assert!(lines.has_sibling(shared));
+        let item = lines.entry(at(2, 4)).unwrap_or(alone);
+        assert!(!lines.has_sibling(item));
+        let below = lines.entry(at(3, 4)).unwrap_or(alone);
+        assert!(lines.has_sibling(below));
+        let above = lines.entry(at(4, 4)).unwrap_or(alone);
+        assert!(lines.has_sibling(above));
+    }
+
+    #[test]
     fn brackets_in_quotes_and_comments_do_not_count() {
         let lines = Lines::new("a: '[' # {\nb: \"}\" \nc: [1, 2]");
-        assert_eq!(lines.flow_context(at(2, 0)), (false, false));
-        assert_eq!(lines.flow_context(at(2, 4)), (true, true));
+        assert_eq!(lines.flow_opener(at(2, 0)), None);
+        assert_eq!(lines.flow_opener(at(2, 4)), Some(at(2, 3)));
         assert_eq!(lines.node(at(2, 3)).end, at(2, 9));
     }
 }

@@ -34,6 +34,8 @@ pub(super) struct Edit {
     pub text: String,
     pub placeholder: Placeholder,
     pub removed_item: Option<(String, usize)>,
+    /// The edit set aside a key no file has: the file means what it did.
+    pub keeps_meaning: bool,
 }
 
 /// Characters of re-reading that recovery may spend on one file: enough for thousands of
@@ -116,23 +118,42 @@ fn quoted_after(message: &str, start: &str, end: char) -> Option<String> {
 }
 
 /// One edit to try: write `with` over `span` (`None`: blank it), setting aside the list item
-/// `item`. A missing field or a key given twice among the `names` after it is the edit's
-/// doing (the entry set aside, or the name a misspelt key was given).
+/// `item`. An error within `guard` (the span, or for a renamed key its whole entry) after
+/// the edit is the edit's doing, and so is a missing field or a key given twice among the
+/// `names` (the entry set aside, or the name a misspelt key was given). `keeps_meaning`: the
+/// file reads as written but for a key no file has (the edit set it aside), so its semantic
+/// problems are still its own.
 struct Candidate {
     span: Span,
+    guard: Span,
     with: Option<String>,
     names: Vec<String>,
     item: Option<(String, usize)>,
+    keeps_meaning: bool,
 }
 
 impl Candidate {
     fn replace(span: Span, with: impl Into<String>) -> Self {
         Candidate {
             span,
+            guard: span,
             with: Some(with.into()),
             names: Vec::new(),
             item: None,
+            keeps_meaning: false,
         }
+    }
+
+    /// How many characters longer the edit makes the span's first line.
+    fn delta(&self, lines: &Lines) -> i64 {
+        let Span { start, end } = self.span;
+        let replaced = if end.line == start.line {
+            end.column - start.column
+        } else {
+            lines.rows[start.line].len() - start.column
+        };
+        let written = self.with.as_ref().map_or(replaced, |w| w.chars().count());
+        written as i64 - replaced as i64
     }
 }
 
@@ -156,7 +177,7 @@ pub(super) fn recover<T: DeserializeOwned>(
         if !work.spend(&patched) {
             return None;
         }
-        if accepted::<T>(text, &patched, &candidate, &mut syntax, work) {
+        if accepted::<T>(&lines, text, &patched, &candidate, &mut syntax, work) {
             return Some(edit_of(patched, &lines, candidate));
         }
     }
@@ -177,16 +198,21 @@ fn candidates(lines: &Lines, at: Place, failure: &Failure) -> Vec<Candidate> {
         (name.and_then(|n| lines.key_of(at, n)), Some(at))
     };
     let set_aside = |also: Option<&String>| {
-        key.and_then(|k| lines.entry(k)).map(|span| Candidate {
-            span,
-            with: None,
-            names: name
-                .map(String::from)
-                .into_iter()
-                .chain(also.cloned())
-                .collect(),
-            item: None,
-        })
+        let entry = key.and_then(|k| lines.entry(k));
+        entry
+            .filter(|e| lines.has_sibling(*e))
+            .map(|span| Candidate {
+                span,
+                guard: span,
+                with: None,
+                names: name
+                    .map(String::from)
+                    .into_iter()
+                    .chain(also.cloned())
+                    .collect(),
+                item: None,
+                keeps_meaning: false,
+            })
     };
     let over_value = |with: &[String]| -> Vec<Candidate> {
         value
@@ -203,19 +229,24 @@ fn candidates(lines: &Lines, at: Place, failure: &Failure) -> Vec<Candidate> {
         Kind::UnknownKey(suggestion) => {
             let renamed = suggestion.as_ref().map(|s| Candidate {
                 names: vec![s.clone()],
+                guard: lines.entry(at).unwrap_or(lines.scalar_span(at)),
                 ..Candidate::replace(lines.scalar_span(at), s.clone())
             });
-            renamed
-                .into_iter()
-                .chain(set_aside(suggestion.as_ref()))
-                .collect()
+            let unmeant = set_aside(suggestion.as_ref()).map(|c| Candidate {
+                keeps_meaning: suggestion.is_none(),
+                ..c
+            });
+            renamed.into_iter().chain(unmeant).collect()
         }
         Kind::UnknownVariant(suggestion, expected) => {
             let Some(variant) = value.map(|v| variant_place(lines, v)) else {
                 return Vec::new();
             };
             let scalar = lines.scalar_span(variant);
-            let named = suggestion.map(|s| Candidate::replace(scalar, s));
+            let named = suggestion.map(|s| Candidate {
+                guard: lines.entry(variant).unwrap_or(scalar),
+                ..Candidate::replace(scalar, s)
+            });
             let others = expected.into_iter().map(|e| Candidate::replace(scalar, e));
             named
                 .into_iter()
@@ -239,11 +270,14 @@ fn candidates(lines: &Lines, at: Place, failure: &Failure) -> Vec<Candidate> {
 fn list_item(lines: &Lines, at: Place, path: &str) -> Option<Candidate> {
     let (list, index) = path.strip_suffix(']')?.rsplit_once('[')?;
     let index: usize = index.parse().ok()?;
+    let span = lines.list_item(at)?;
     Some(Candidate {
-        span: lines.list_item(at)?,
+        span,
+        guard: span,
         with: None,
         names: Vec::new(),
         item: Some((list.to_string(), index)),
+        keeps_meaning: false,
     })
 }
 
@@ -342,24 +376,16 @@ fn apply(lines: &Lines, candidate: &Candidate) -> String {
 
 /// The edit made by `candidate`, with the placeholder's column shift.
 fn edit_of(text: String, lines: &Lines, candidate: Candidate) -> Edit {
-    let Span { start, end } = candidate.span;
-    let replaced = if end.line == start.line {
-        end.column - start.column
-    } else {
-        lines.rows[start.line].len() - start.column
-    };
-    let written = candidate
-        .with
-        .as_ref()
-        .map_or(replaced, |w| w.chars().count());
+    let start = candidate.span.start;
     Edit {
         text,
         placeholder: Placeholder {
             line: start.line as u64 + 1,
             column: start.column as u64 + 1,
-            delta: written as i64 - replaced as i64,
+            delta: candidate.delta(lines),
         },
         removed_item: candidate.item,
+        keeps_meaning: candidate.keeps_meaning,
     }
 }
 
@@ -369,6 +395,7 @@ fn edit_of(text: String, lines: &Lines, candidate: Candidate) -> Edit {
 /// and the error is not a syntax error the edit made (one the text before the edit had not
 /// at that line).
 fn accepted<T: DeserializeOwned>(
+    lines: &Lines,
     text: &str,
     patched: &str,
     candidate: &Candidate,
@@ -385,14 +412,13 @@ fn accepted<T: DeserializeOwned>(
         line: location.line().saturating_sub(1) as usize,
         column: location.column().saturating_sub(1) as usize,
     };
-    let Span { start, end } = candidate.span;
-    let end = match &candidate.with {
-        Some(with) if start.line == end.line => Place {
-            column: start.column + with.chars().count(),
-            ..start
-        },
-        _ => end,
-    };
+    let start = candidate.span.start;
+    let mut end = candidate.guard.end;
+    if end.line == start.line {
+        end.column = end
+            .column
+            .saturating_add_signed(candidate.delta(lines) as isize);
+    }
     let names_one = |prefix: &str, suffix: &str| {
         candidate
             .names
