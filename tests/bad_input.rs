@@ -35,6 +35,7 @@ const KNOWN_ACCEPTED: &[&str] = &[];
 /// loader collects every semantic problem instead of stopping at the first).
 const DIAGNOSTIC_COUNTS: &[(&str, usize)] = &[
     ("audit-needs-what-the-vehicle-lacks", 4),
+    ("included-files-each-with-errors", 5),
     ("included-vehicle-with-type-errors", 3),
     ("list-map-unknown-key-and-unit", 3),
     ("several-semantic-problems", 5),

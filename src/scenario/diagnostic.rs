@@ -17,6 +17,8 @@ pub struct Diagnostic {
     pub message: String,
     /// The offending lines of the file with a caret, when known.
     pub snippet: Option<String>,
+    /// What the problem leaves unchecked (printed after the snippet as `note: ...`).
+    pub note: Option<String>,
 }
 
 impl Diagnostic {
@@ -33,6 +35,7 @@ impl Diagnostic {
             },
             message,
             snippet: None,
+            note: None,
         }
     }
 }
@@ -50,6 +53,9 @@ impl fmt::Display for Diagnostic {
         )?;
         if let Some(snippet) = &self.snippet {
             write!(f, "\n{}", text::message(snippet))?;
+        }
+        if let Some(note) = &self.note {
+            write!(f, "\nnote: {}", text::message(note))?;
         }
         Ok(())
     }

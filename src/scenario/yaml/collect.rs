@@ -96,11 +96,32 @@ pub fn collect<T: DeserializeOwned>(file: &Path, text: &str) -> Collected<T> {
             None => break None,
         }
     };
+    if value.is_none() {
+        note_on_last(&mut found, STOPPED);
+    }
     found.sort_by_key(|d| (d.line == 0, d.line, d.column));
+    if value.is_some() && !meaning_kept {
+        note_on_last(&mut found, VALUES_LEFT);
+    }
     Collected {
         value,
         diagnostics: found,
         meaning_kept,
+    }
+}
+
+/// The note on the error a reading stopped at.
+const STOPPED: &str = "the reading of this file stops at this error: fix it to have the rest read";
+
+/// The note after a file's errors when the reading got past them all, but not with the file
+/// as written (a placeholder in place of a value, an entry set aside that means something):
+/// the file's values are judged on the file as written only.
+const VALUES_LEFT: &str = "the values of this file (sizes, names, events, checks) are checked once the errors above are fixed";
+
+/// Put `note` on the last of `found`.
+fn note_on_last(found: &mut [Diagnostic], note: &str) {
+    if let Some(last) = found.last_mut() {
+        last.note = Some(note.to_string());
     }
 }
 

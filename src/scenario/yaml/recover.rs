@@ -6,7 +6,8 @@
 //! What each kind of error is recovered by:
 //! - a quantity that cannot be read: a quantity of its kind (the message's example, else the
 //!   written number in an SI unit);
-//! - an unknown key, a key given twice: the entry is set aside;
+//! - an unknown key: the name it was probably meant as (`did you mean`), else the entry set
+//!   aside; a key given twice: the second entry set aside;
 //! - an unknown name of a choice (`guidance: verticle`): the suggested name, else the entry
 //!   set aside (an optional field), else another of the names;
 //! - a value of the wrong type (a list where a map belongs, text where a number belongs):
@@ -61,6 +62,7 @@ impl Work {
 enum Kind {
     Quantity(Option<String>),
     UnknownKey(Option<String>),
+    Duplicate,
     UnknownVariant(Option<String>, Vec<String>),
     MissingField,
     WrongType,
@@ -80,8 +82,14 @@ fn kind_of(message: &str) -> Kind {
     if is_quantity {
         return Kind::Quantity(quoted_after(message, "e.g. '", '\''));
     }
-    if message.starts_with("unknown field `") || message.ends_with("is given twice") {
+    if message.contains("is more than a full turn") {
+        return Kind::Quantity(Some("0 deg".into()));
+    }
+    if message.starts_with("unknown field `") {
         return Kind::UnknownKey(quoted_after(message, "did you mean `", '`'));
+    }
+    if message.ends_with("is given twice") {
+        return Kind::Duplicate;
     }
     if let Some(rest) = message.strip_prefix("unknown variant `") {
         let suggestion = quoted_after(message, "did you mean `", '`');
@@ -259,6 +267,16 @@ fn candidates(lines: &Lines, at: Place, failure: &Failure) -> Vec<Candidate> {
             set_aside(None)
                 .into_iter()
                 .chain(over_value(&with))
+                .collect()
+        }
+        Kind::Duplicate => {
+            let entry = lines.entry(at).filter(|e| lines.has_sibling(*e));
+            entry
+                .map(|span| Candidate {
+                    with: None,
+                    ..Candidate::replace(span, "")
+                })
+                .into_iter()
                 .collect()
         }
         Kind::MissingField => list_item(lines, at, &failure.path).into_iter().collect(),
