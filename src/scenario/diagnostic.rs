@@ -18,7 +18,32 @@ pub struct Diagnostic {
     /// The offending lines of the file with a caret, when known.
     pub snippet: Option<String>,
     /// What the problem leaves unchecked (printed after the snippet as `note: ...`).
-    pub note: Option<String>,
+    pub note: Option<Note>,
+}
+
+/// What a file's reading problems leave unchecked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Note {
+    /// The reading stopped at this problem: the rest of the file is not read.
+    ReadingStops,
+    /// The reading got past every problem, but not with the file as written (a stand-in in
+    /// place of a value, an entry set aside that means something): the file's values are
+    /// checked on the file as written only.
+    ValuesLeft,
+}
+
+impl Note {
+    pub fn text(self) -> &'static str {
+        match self {
+            Note::ReadingStops => {
+                "the reading of this file stops at this error: fix it to have the rest read"
+            }
+            Note::ValuesLeft => {
+                "the values of this file (sizes, names, events, checks) are checked once the \
+                 errors above are fixed"
+            }
+        }
+    }
 }
 
 impl Diagnostic {
@@ -54,8 +79,8 @@ impl fmt::Display for Diagnostic {
         if let Some(snippet) = &self.snippet {
             write!(f, "\n{}", text::message(snippet))?;
         }
-        if let Some(note) = &self.note {
-            write!(f, "\nnote: {}", text::message(note))?;
+        if let Some(note) = self.note {
+            write!(f, "\nnote: {}", note.text())?;
         }
         Ok(())
     }

@@ -249,7 +249,8 @@ fn plain_message(message: &str) -> Option<String> {
 }
 
 /// For serde's "unknown field `x`, expected one of `a`, `b`" (or variant): the expected name
-/// closest to `x` by edit distance, if it is close enough to be a misspelling.
+/// closest to `x` by edit distance, if it is close enough to be a misspelling (at most a
+/// third of `x`'s letters plus one, and fewer than half of them: `colour` is not `solver`).
 fn did_you_mean(message: &str) -> Option<String> {
     let rest = message
         .strip_prefix("unknown field `")
@@ -262,7 +263,8 @@ fn did_you_mean(message: &str) -> Option<String> {
     let (best, distance) = candidates
         .map(|c| (c, crate::text::edit_distance(given, c)))
         .min_by_key(|&(c, d)| (d, c.len()))?;
-    (distance > 0 && distance <= given.len().max(3) / 3 + 1).then(|| best.to_string())
+    let close = distance <= given.len().max(3) / 3 + 1 && 2 * distance < given.len().max(3);
+    (distance > 0 && close).then(|| best.to_string())
 }
 
 /// Longest misspelt name a "did you mean" is looked for, characters.
@@ -318,6 +320,8 @@ mod tests {
         let m = "unknown variant `apogeee`, expected one of `apogee`, `impact`";
         assert_eq!(did_you_mean(m).as_deref(), Some("apogee"));
         let m = "unknown field `zzz`, expected one of `name`, `guidance`";
+        assert_eq!(did_you_mean(m), None);
+        let m = "unknown field `colour`, expected one of `name`, `solver`";
         assert_eq!(did_you_mean(m), None);
         assert_eq!(crate::text::edit_distance("kitten", "sitting"), 3);
     }

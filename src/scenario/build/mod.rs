@@ -108,6 +108,7 @@ fn parse_and_build(
     if let Err(e) = build(file, raw, options, edit) {
         diagnostics.extend(e.diagnostics.into_iter().filter(|d| own || d.file != file));
     }
+    diagnostics.sort_by_key(|d| d.file != file);
     Err(InputError { diagnostics })
 }
 

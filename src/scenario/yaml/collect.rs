@@ -6,7 +6,7 @@
 
 use super::recover::{self, Placeholder, Work};
 use super::{Failure, parse_once, snippet};
-use crate::scenario::diagnostic::Diagnostic;
+use crate::scenario::diagnostic::{Diagnostic, Note};
 use serde::de::DeserializeOwned;
 use std::path::Path;
 
@@ -97,11 +97,11 @@ pub fn collect<T: DeserializeOwned>(file: &Path, text: &str) -> Collected<T> {
         }
     };
     if value.is_none() {
-        note_on_last(&mut found, STOPPED);
+        note_on_last(&mut found, Note::ReadingStops);
     }
     found.sort_by_key(|d| (d.line == 0, d.line, d.column));
     if value.is_some() && !meaning_kept {
-        note_on_last(&mut found, VALUES_LEFT);
+        note_on_last(&mut found, Note::ValuesLeft);
     }
     Collected {
         value,
@@ -110,18 +110,10 @@ pub fn collect<T: DeserializeOwned>(file: &Path, text: &str) -> Collected<T> {
     }
 }
 
-/// The note on the error a reading stopped at.
-const STOPPED: &str = "the reading of this file stops at this error: fix it to have the rest read";
-
-/// The note after a file's errors when the reading got past them all, but not with the file
-/// as written (a placeholder in place of a value, an entry set aside that means something):
-/// the file's values are judged on the file as written only.
-const VALUES_LEFT: &str = "the values of this file (sizes, names, events, checks) are checked once the errors above are fixed";
-
 /// Put `note` on the last of `found`.
-fn note_on_last(found: &mut [Diagnostic], note: &str) {
+fn note_on_last(found: &mut [Diagnostic], note: Note) {
     if let Some(last) = found.last_mut() {
-        last.note = Some(note.to_string());
+        last.note = Some(note);
     }
 }
 

@@ -192,92 +192,117 @@ pub(super) fn recover<T: DeserializeOwned>(
     None
 }
 
+/// The place an error was reported at, seen as an entry: the key named by the field path's
+/// last step, and the value (the error is at one or the other).
+struct Target<'a> {
+    lines: &'a Lines,
+    at: Place,
+    name: Option<&'a str>,
+    key: Option<Place>,
+    value: Option<Place>,
+}
+
+impl<'a> Target<'a> {
+    fn new(lines: &'a Lines, at: Place, path: &'a str) -> Self {
+        let name = path.rsplit('.').next().filter(|n| !n.ends_with(']'));
+        let keyed_here = name.is_some_and(|n| lines.is_key(at) && text_at(lines, at) == n);
+        let (key, value) = if keyed_here {
+            (Some(at), lines.value_of(at))
+        } else {
+            (name.and_then(|n| lines.key_of(at, n)), Some(at))
+        };
+        Target {
+            lines,
+            at,
+            name,
+            key,
+            value,
+        }
+    }
+
+    /// The entry set aside, unless it is alone in its map; `also` is a name whose absence
+    /// would be the edit's doing too.
+    fn set_aside(&self, also: Option<&String>) -> Option<Candidate> {
+        let entry = self.key.and_then(|k| self.lines.entry(k));
+        let names = self.name.map(String::from).into_iter().chain(also.cloned());
+        entry
+            .filter(|e| self.lines.has_sibling(*e))
+            .map(|span| Candidate {
+                names: names.collect(),
+                with: None,
+                ..Candidate::replace(span, "")
+            })
+    }
+
+    /// Each of `with` written over the value.
+    fn over_value(&self, with: &[String]) -> Vec<Candidate> {
+        let Some(span) = self.value.map(|v| self.lines.node(v)) else {
+            return Vec::new();
+        };
+        with.iter()
+            .map(|w| Candidate::replace(span, w.clone()))
+            .collect()
+    }
+
+    /// The key renamed as suggested (its entry must then read), else set aside.
+    fn unknown_key(&self, suggestion: Option<String>) -> Vec<Candidate> {
+        let scalar = self.lines.scalar_span(self.at);
+        let renamed = suggestion.as_ref().map(|s| Candidate {
+            names: vec![s.clone()],
+            guard: self.lines.entry(self.at).unwrap_or(scalar),
+            ..Candidate::replace(scalar, s.clone())
+        });
+        let unmeant = self.set_aside(suggestion.as_ref()).map(|c| Candidate {
+            keeps_meaning: suggestion.is_none(),
+            ..c
+        });
+        renamed.into_iter().chain(unmeant).collect()
+    }
+
+    /// The suggested name of a choice (its entry must then read), else the entry set aside,
+    /// else each of the `expected` names.
+    fn unknown_variant(&self, suggestion: Option<String>, expected: Vec<String>) -> Vec<Candidate> {
+        let Some(variant) = self.value.map(|v| variant_place(self.lines, v)) else {
+            return Vec::new();
+        };
+        let scalar = self.lines.scalar_span(variant);
+        let named = suggestion.map(|s| Candidate {
+            guard: self.lines.entry(variant).unwrap_or(scalar),
+            ..Candidate::replace(scalar, s)
+        });
+        let others = expected.into_iter().map(|e| Candidate::replace(scalar, e));
+        named
+            .into_iter()
+            .chain(self.set_aside(None))
+            .chain(others)
+            .collect()
+    }
+}
+
 /// The edits to try for `failure` at `at`, best first.
 fn candidates(lines: &Lines, at: Place, failure: &Failure) -> Vec<Candidate> {
-    let name = failure
-        .path
-        .rsplit('.')
-        .next()
-        .filter(|n| !n.ends_with(']'));
-    let keyed_here = name.is_some_and(|n| lines.is_key(at) && text_at(lines, at) == n);
-    let (key, value) = if keyed_here {
-        (Some(at), lines.value_of(at))
-    } else {
-        (name.and_then(|n| lines.key_of(at, n)), Some(at))
-    };
-    let set_aside = |also: Option<&String>| {
-        let entry = key.and_then(|k| lines.entry(k));
-        entry
-            .filter(|e| lines.has_sibling(*e))
-            .map(|span| Candidate {
-                span,
-                guard: span,
-                with: None,
-                names: name
-                    .map(String::from)
-                    .into_iter()
-                    .chain(also.cloned())
-                    .collect(),
-                item: None,
-                keeps_meaning: false,
-            })
-    };
-    let over_value = |with: &[String]| -> Vec<Candidate> {
-        value
-            .map(|v| lines.node(v))
-            .map(|span| {
-                with.iter()
-                    .map(|w| Candidate::replace(span, w.clone()))
-                    .collect()
-            })
-            .unwrap_or_default()
-    };
+    let target = Target::new(lines, at, &failure.path);
     match kind_of(&failure.message) {
-        Kind::Quantity(example) => over_value(&quantity_placeholders(lines, value, example)),
-        Kind::UnknownKey(suggestion) => {
-            let renamed = suggestion.as_ref().map(|s| Candidate {
-                names: vec![s.clone()],
-                guard: lines.entry(at).unwrap_or(lines.scalar_span(at)),
-                ..Candidate::replace(lines.scalar_span(at), s.clone())
-            });
-            let unmeant = set_aside(suggestion.as_ref()).map(|c| Candidate {
-                keeps_meaning: suggestion.is_none(),
-                ..c
-            });
-            renamed.into_iter().chain(unmeant).collect()
+        Kind::Quantity(example) => {
+            target.over_value(&quantity_placeholders(lines, target.value, example))
         }
-        Kind::UnknownVariant(suggestion, expected) => {
-            let Some(variant) = value.map(|v| variant_place(lines, v)) else {
-                return Vec::new();
-            };
-            let scalar = lines.scalar_span(variant);
-            let named = suggestion.map(|s| Candidate {
-                guard: lines.entry(variant).unwrap_or(scalar),
-                ..Candidate::replace(scalar, s)
-            });
-            let others = expected.into_iter().map(|e| Candidate::replace(scalar, e));
-            named
-                .into_iter()
-                .chain(set_aside(None))
-                .chain(others)
-                .collect()
-        }
+        Kind::UnknownKey(suggestion) => target.unknown_key(suggestion),
+        Kind::UnknownVariant(suggestion, expected) => target.unknown_variant(suggestion, expected),
         Kind::WrongType => {
             let with = ["{}", "[]", "0", "x"].map(String::from);
-            set_aside(None)
+            let set_aside = target.set_aside(None);
+            set_aside
                 .into_iter()
-                .chain(over_value(&with))
+                .chain(target.over_value(&with))
                 .collect()
         }
         Kind::Duplicate => {
             let entry = lines.entry(at).filter(|e| lines.has_sibling(*e));
-            entry
-                .map(|span| Candidate {
-                    with: None,
-                    ..Candidate::replace(span, "")
-                })
-                .into_iter()
-                .collect()
+            let blank = |span| Candidate {
+                with: None,
+                ..Candidate::replace(span, "")
+            };
+            entry.map(blank).into_iter().collect()
         }
         Kind::MissingField => list_item(lines, at, &failure.path).into_iter().collect(),
         Kind::Other => Vec::new(),
