@@ -125,3 +125,47 @@ fn diagnostic(file: &Path, text: &str, failure: &Failure, edits: &Edits) -> Diag
     d.snippet = snippet(text, d.line, d.column);
     d
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::raw::ScenarioFile;
+
+    /// The field paths and places of every diagnostic of `text` read as a scenario.
+    fn places(text: &str) -> Vec<(String, u64, u64)> {
+        let found = collect::<ScenarioFile>(Path::new("t.yaml"), text).diagnostics;
+        found
+            .into_iter()
+            .map(|d| (d.path, d.line, d.column))
+            .collect()
+    }
+
+    #[test]
+    fn an_item_set_aside_keeps_the_later_items_paths() {
+        let text = "vehicle: v.yaml\nphases:\n  - name: a\n    until: [ apogee ]\n  - name: b\n    guidance: verticle\n    until: [ apogee ]\n";
+        let want = vec![
+            ("phases[0]".to_string(), 3, 5),
+            ("phases[1].guidance".to_string(), 6, 15),
+        ];
+        assert_eq!(places(text), want);
+    }
+
+    #[test]
+    fn a_placeholder_moves_no_later_column() {
+        let text = "vehicle: v.yaml\nsolver: { max_step: 5 fortnight, rtol: tight }\n";
+        let want = vec![
+            ("solver.max_step".to_string(), 2, 21),
+            ("solver.rtol".to_string(), 2, 40),
+        ];
+        assert_eq!(places(text), want);
+    }
+
+    #[test]
+    fn a_stand_in_that_raises_a_problem_of_its_own_is_not_kept() {
+        // The crossing has no `crosses`: no stand-in for the altitude reads, and setting the
+        // only key of the condition aside would leave a condition with no name.
+        let text = "vehicle: v.yaml\nphases:\n  - { name: a, guidance: vertical, until: [ { altitude: 3 km } ] }\nexpect: 3\n";
+        let found = places(text);
+        assert_eq!(found.len(), 1, "{found:?}");
+    }
+}
