@@ -9,7 +9,7 @@ mod recover;
 
 pub use collect::Collected;
 
-use super::diagnostic::{Diagnostic, InputError};
+use super::diagnostic::{Diagnostic, InputError, Note};
 use crate::files::{self, ReadError};
 use serde::de::DeserializeOwned;
 use std::path::Path;
@@ -71,11 +71,17 @@ pub fn read_text(file: &Path) -> Result<String, InputError> {
 /// error, and an error nothing gets past, end the reading.
 pub fn parse_str<T: DeserializeOwned>(file: &Path, text: &str) -> Result<T, InputError> {
     let collected = parse_collected(file, text)?;
+    let mut diagnostics = collected.diagnostics;
     match collected.value {
-        Some(value) if collected.diagnostics.is_empty() => Ok(value),
-        _ => Err(InputError {
-            diagnostics: collected.diagnostics,
-        }),
+        Some(value) if diagnostics.is_empty() => Ok(value),
+        Some(_) => {
+            // Read past every error: the caller checks no value of a file with errors.
+            if let Some(last) = diagnostics.last_mut() {
+                last.note = Some(Note::ValuesLeft);
+            }
+            Err(InputError { diagnostics })
+        }
+        None => Err(InputError { diagnostics }),
     }
 }
 
@@ -249,8 +255,9 @@ fn plain_message(message: &str) -> Option<String> {
 }
 
 /// For serde's "unknown field `x`, expected one of `a`, `b`" (or variant): the expected name
-/// closest to `x` by edit distance, if it is close enough to be a misspelling (at most a
-/// third of `x`'s letters plus one, and fewer than half of them: `colour` is not `solver`).
+/// closest to `x` by edit distance, if it is close enough to be a misspelling: at most a
+/// third of `x`'s letters plus one, and beyond one edit only with the same first letter
+/// (`aera` is `area`, `colour` is not `solver`).
 fn did_you_mean(message: &str) -> Option<String> {
     let rest = message
         .strip_prefix("unknown field `")
@@ -263,7 +270,8 @@ fn did_you_mean(message: &str) -> Option<String> {
     let (best, distance) = candidates
         .map(|c| (c, crate::text::edit_distance(given, c)))
         .min_by_key(|&(c, d)| (d, c.len()))?;
-    let close = distance <= given.len().max(3) / 3 + 1 && 2 * distance < given.len().max(3);
+    let same_start = given.chars().next() == best.chars().next();
+    let close = distance <= given.len().max(3) / 3 + 1 && (distance <= 1 || same_start);
     (distance > 0 && close).then(|| best.to_string())
 }
 
@@ -323,6 +331,8 @@ mod tests {
         assert_eq!(did_you_mean(m), None);
         let m = "unknown field `colour`, expected one of `name`, `solver`";
         assert_eq!(did_you_mean(m), None);
+        let m = "unknown field `aera`, expected one of `area`, `span`";
+        assert_eq!(did_you_mean(m).as_deref(), Some("area"));
         assert_eq!(crate::text::edit_distance("kitten", "sitting"), 3);
     }
 

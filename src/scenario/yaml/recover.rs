@@ -69,27 +69,11 @@ enum Kind {
     Other,
 }
 
-/// The kind of the error with (translated) `message`.
+/// The kind of the error with (translated) `message`. The messages naming a key or a choice
+/// come first: they may list names such as `unit` that the units' messages are told by.
 fn kind_of(message: &str) -> Kind {
-    let is_quantity = [
-        "unit",
-        "does not start with a number",
-        "is not a finite number",
-        "e.g. '",
-    ]
-    .iter()
-    .any(|m| message.contains(m));
-    if is_quantity {
-        return Kind::Quantity(quoted_after(message, "e.g. '", '\''));
-    }
-    if message.contains("is more than a full turn") {
-        return Kind::Quantity(Some("0 deg".into()));
-    }
     if message.starts_with("unknown field `") {
         return Kind::UnknownKey(quoted_after(message, "did you mean `", '`'));
-    }
-    if message.ends_with("is given twice") {
-        return Kind::Duplicate;
     }
     if let Some(rest) = message.strip_prefix("unknown variant `") {
         let suggestion = quoted_after(message, "did you mean `", '`');
@@ -104,6 +88,23 @@ fn kind_of(message: &str) -> Kind {
     }
     if message.starts_with("missing field `") {
         return Kind::MissingField;
+    }
+    if message.ends_with("is given twice") {
+        return Kind::Duplicate;
+    }
+    let is_quantity = [
+        "unit",
+        "does not start with a number",
+        "is not a finite number",
+        "e.g. '",
+    ]
+    .iter()
+    .any(|m| message.contains(m));
+    if is_quantity {
+        return Kind::Quantity(quoted_after(message, "e.g. '", '\''));
+    }
+    if message.contains("is more than a full turn") {
+        return Kind::Quantity(Some("0 deg".into()));
     }
     let wrong_type = [
         "invalid type:",
