@@ -24,7 +24,8 @@ pub struct Diagnostic {
 /// What a file's reading problems leave unchecked.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Note {
-    /// The reading stopped at this problem: the rest of the file is not read.
+    /// The reading stopped at this problem (or at one that an earlier edit caused, which is
+    /// not reported): the rest of the file is not read.
     ReadingStops,
     /// The reading got past every problem, but not with the file as written (a stand-in in
     /// place of a value, an entry set aside that means something): the file's values are
@@ -36,7 +37,7 @@ impl Note {
     pub fn text(self) -> &'static str {
         match self {
             Note::ReadingStops => {
-                "the reading of this file stops at this error: fix it to have the rest read"
+                "the reading of this file stops here: fix the errors above to have the rest read"
             }
             Note::ValuesLeft => {
                 "the values of this file (sizes, names, events, checks) are checked once the \

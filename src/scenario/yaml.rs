@@ -200,6 +200,12 @@ fn message_of(e: &serde_saphyr::Error) -> String {
     if message == "expected string scalar" {
         return "expected a text here, not a list or a map".into();
     }
+    if message == "externally tagged enum expected scalar or mapping" {
+        return "expected a choice here: its name, or a map of its name to its settings".into();
+    }
+    if message == "expected string key for externally tagged enum" {
+        return "expected a choice here: its name as the map's one key".into();
+    }
     message
 }
 

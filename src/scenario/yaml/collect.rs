@@ -32,6 +32,8 @@ pub struct Collected<T> {
 struct Edits {
     placeholders: Vec<Placeholder>,
     removed_items: Vec<(String, usize)>,
+    /// What the edits may have caused later (see `recover::Edit::caused`).
+    caused: Vec<(String, Vec<String>)>,
 }
 
 impl Edits {
@@ -82,7 +84,11 @@ pub fn collect<T: DeserializeOwned>(file: &Path, text: &str) -> Collected<T> {
             Ok(value) => break Some(value),
             Err(failure) => failure,
         };
-        found.push(diagnostic(file, text, &failure, &edits));
+        // A problem an earlier edit caused (the key it set aside is missing after all) is
+        // not the file's: it is not reported, only read past (or the reading stops).
+        if !edits.caused.iter().any(|c| recover::caused_by(&failure, c)) {
+            found.push(diagnostic(file, text, &failure, &edits));
+        }
         if found.len() >= MAX_VALUE_ERRORS || text.len() > MAX_REREAD_BYTES {
             break None;
         }
@@ -92,6 +98,7 @@ pub fn collect<T: DeserializeOwned>(file: &Path, text: &str) -> Collected<T> {
                 edits.placeholders.push(edit.placeholder);
                 edits.removed_items.extend(edit.removed_item);
                 meaning_kept &= edit.keeps_meaning;
+                edits.caused.extend(edit.caused);
             }
             None => break None,
         }
@@ -158,6 +165,22 @@ mod tests {
             ("solver.rtol".to_string(), 2, 40),
         ];
         assert_eq!(places(text), want);
+    }
+
+    #[test]
+    fn a_required_key_set_aside_is_not_reported_missing_later() {
+        // `quantity` (required) is set aside when the unknown `colr` after it is found first;
+        // its absence, found when the check's map ends, is the edit's doing.
+        let check = "at: apogee, reference: 1 km, tolerance: 1 %, source: s";
+        let text = format!(
+            "vehicle: v.yaml\nexpect:\n  - {{ id: b, quantity: [range], colr: 1, {check} }}\n  - {{ id: c, quantity: rnage, {check} }}\n"
+        );
+        let text = text.as_str();
+        let found: Vec<String> = places(text).into_iter().map(|p| p.0).collect();
+        assert_eq!(
+            found,
+            ["expect[0].quantity", "expect[0].colr", "expect[1].quantity"]
+        );
     }
 
     #[test]

@@ -37,6 +37,22 @@ pub(super) struct Edit {
     pub removed_item: Option<(String, usize)>,
     /// The edit set aside a key no file has: the file means what it did.
     pub keeps_meaning: bool,
+    /// The map (its field path) and the names whose absence (a missing field) or second
+    /// entry (a key given twice) found later in it is the edit's doing, not the file's.
+    pub caused: Option<(String, Vec<String>)>,
+}
+
+/// Whether `failure` is a missing field or a key given twice that an edit `caused`.
+pub(super) fn caused_by(failure: &Failure, caused: &(String, Vec<String>)) -> bool {
+    let (map, names) = caused;
+    failure.path == *map && names_one(&failure.message, names)
+}
+
+/// Whether `message` says that one of `names` is missing, or given twice.
+fn names_one(message: &str, names: &[String]) -> bool {
+    names.iter().any(|n| {
+        message == format!("missing field `{n}`") || message == format!("key '{n}' is given twice")
+    })
 }
 
 /// Characters of re-reading that recovery may spend on one file: enough for thousands of
@@ -114,6 +130,8 @@ fn kind_of(message: &str) -> Kind {
         "invalid floating point",
         "expected string scalar",
     ];
+    // `expected a ...` also covers the translated messages (`expected a list here`,
+    // `expected a number here`, `expected a choice here`).
     if wrong_type.iter().any(|w| message.starts_with(w)) {
         return Kind::WrongType;
     }
@@ -157,9 +175,9 @@ impl Candidate {
     fn delta(&self, lines: &Lines) -> i64 {
         let Span { start, end } = self.span;
         let replaced = if end.line == start.line {
-            end.column - start.column
+            end.column.saturating_sub(start.column)
         } else {
-            lines.rows[start.line].len() - start.column
+            lines.rows[start.line].len().saturating_sub(start.column)
         };
         let written = self.with.as_ref().map_or(replaced, |w| w.chars().count());
         written as i64 - replaced as i64
@@ -187,7 +205,7 @@ pub(super) fn recover<T: DeserializeOwned>(
             return None;
         }
         if accepted::<T>(&lines, text, &patched, &candidate, &mut syntax, work) {
-            return Some(edit_of(patched, &lines, candidate));
+            return Some(edit_of(patched, &lines, candidate, &failure.path));
         }
     }
     None
@@ -419,9 +437,16 @@ fn apply(lines: &Lines, candidate: &Candidate) -> String {
 }
 
 /// The edit made by `candidate`, with the placeholder's column shift.
-fn edit_of(text: String, lines: &Lines, candidate: Candidate) -> Edit {
+fn edit_of(text: String, lines: &Lines, candidate: Candidate, path: &str) -> Edit {
     let start = candidate.span.start;
+    let map = match path.rsplit_once('.') {
+        Some((map, _)) => map.to_string(),
+        None if path.ends_with(']') => path.to_string(),
+        None => String::new(),
+    };
+    let caused = (!candidate.names.is_empty()).then(|| (map, candidate.names.clone()));
     Edit {
+        caused,
         text,
         placeholder: Placeholder {
             line: start.line as u64 + 1,
@@ -463,13 +488,7 @@ fn accepted<T: DeserializeOwned>(
             .column
             .saturating_add_signed(candidate.delta(lines) as isize);
     }
-    let names_one = |prefix: &str, suffix: &str| {
-        candidate
-            .names
-            .iter()
-            .any(|n| failure.message == format!("{prefix}{n}{suffix}"))
-    };
-    if names_one("missing field `", "`") || names_one("key '", "' is given twice") {
+    if names_one(&failure.message, &candidate.names) {
         return false;
     }
     let missing = failure.message.starts_with("missing field `");
