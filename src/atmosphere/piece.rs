@@ -115,7 +115,7 @@ impl Piece {
     }
 
     /// The ambient state at `altitude_m` by the piece's formulas: the model's own inside
-    /// the piece, their smooth continuation up to [`CONTINUATION_M`] past its bounds, the
+    /// the piece, their smooth continuation up to 10 km past its bounds, the
     /// model beyond.
     pub fn ambient(&self, altitude_m: f64) -> Ambient {
         let near = altitude_m >= self.lower_m - CONTINUATION_M

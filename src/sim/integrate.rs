@@ -309,6 +309,45 @@ pub fn integrate_leg(
             derivatives,
         });
     }
+    let (outcome, times, states) = solve(settings, watcher, (t0, y0), t1, first_step);
+    let stats = outcome.map_err(|e| {
+        let mut failure = LegFailure::from_solver(e, settings);
+        if let (Some(&t), Some(&y)) = (times.last(), states.last()) {
+            (failure.time_s, failure.state) = (t, Some(y));
+        }
+        failure
+    })?;
+    let stop = classify(&states, fired);
+    Ok(Leg {
+        times,
+        states,
+        stats: SolverStats {
+            rhs_evaluations: u64::from(stats.num_eval) + start_rhs,
+            accepted_steps: u64::from(stats.accepted_steps),
+            rejected_steps: u64::from(stats.rejected_steps),
+        },
+        stop,
+        derivatives,
+    })
+}
+
+/// What the solver returns for one leg.
+type Solved = (
+    Result<ode_solvers::dop_shared::Stats, ode_solvers::dop_shared::IntegrationError>,
+    Vec<f64>,
+    Vec<StateVector>,
+);
+
+/// One call of the solver that `settings` names, with `watcher` watching, from (`t0`, `y0`) to
+/// `t1`; a right-hand side that reads the time is integrated by DOP853 in autonomous form
+/// ([`Timed`]).
+fn solve(
+    settings: &SolverSettings,
+    watcher: Watcher<'_, '_>,
+    (t0, y0): (f64, StateVector),
+    t1: f64,
+    first_step: Option<f64>,
+) -> Solved {
     let h_max = settings.max_step_s.min(t1 - t0);
     let c = Controller::of(settings.method);
     macro_rules! run {
@@ -335,33 +374,14 @@ pub fn integrate_leg(
             (outcome, solver.x_out().clone(), solver.y_out().clone())
         }};
     }
-    let (outcome, times, states) = match settings.method {
-        Method::Dop853 if dynamics.depends_on_time() => {
+    match settings.method {
+        Method::Dop853 if watcher.dynamics.depends_on_time() => {
             let (outcome, times, timed) = run!(Dop853, Timed(watcher), Timed::state(&y0, t0));
             (outcome, times, timed.iter().map(Timed::strip).collect())
         }
         Method::Dop853 => run!(Dop853, watcher, y0),
         Method::Dopri5 => run!(Dopri5, watcher, y0),
-    };
-    let stats = outcome.map_err(|e| {
-        let mut failure = LegFailure::from_solver(e, settings);
-        if let (Some(&t), Some(&y)) = (times.last(), states.last()) {
-            (failure.time_s, failure.state) = (t, Some(y));
-        }
-        failure
-    })?;
-    let stop = classify(&states, fired);
-    Ok(Leg {
-        times,
-        states,
-        stats: SolverStats {
-            rhs_evaluations: u64::from(stats.num_eval) + start_rhs,
-            accepted_steps: u64::from(stats.accepted_steps),
-            rejected_steps: u64::from(stats.rejected_steps),
-        },
-        stop,
-        derivatives,
-    })
+    }
 }
 
 impl LegFailure {

@@ -252,22 +252,62 @@ pub fn locate_first(
         b: pb,
         fb,
     };
-    // Each search: the event, its first trial, and where its bracket ends (the step's end,
-    // or the peak of an excursion that comes back inside the step).
-    let mut order: Vec<(usize, Option<f64>, f64)> = changing
-        .iter()
-        .map(|&i| (i, hermite.crossing(events[i], a.t, b.t), b.t))
-        .chain(
-            excursions(events, &changing, &hermite)
-                .map(|(i, peak)| (i, hermite.crossing(events[i], a.t, peak), peak)),
-        )
+    let order = search_order(events, &changing, &hermite);
+    let best = search_in_order(&mut stepper, events, &at_start, &order, b)?;
+    Ok(best.map(|mut found| {
+        found.stats = stepper.stats;
+        found
+    }))
+}
+
+/// One search of [`locate_first`]: the event, its first trial, and where its bracket ends
+/// (the step's end, or the peak of an excursion that comes back inside the step).
+struct Search {
+    index: usize,
+    first: Option<f64>,
+    end: f64,
+}
+
+/// The searches of the functions that change sign over the step and of those with an
+/// excursion inside it, in the order of their crossings on the interpolant.
+fn search_order(
+    events: &[&dyn EventFunction],
+    changing: &[usize],
+    hermite: &Hermite,
+) -> Vec<Search> {
+    let (ta, tb) = (hermite.a.t, hermite.b.t);
+    let search = |index: usize, end: f64| Search {
+        index,
+        first: hermite.crossing(events[index], ta, end),
+        end,
+    };
+    let mut order: Vec<Search> = (changing.iter().map(|&i| search(i, tb)))
+        .chain(excursions(events, changing, hermite).map(|(i, peak)| search(i, peak)))
         .collect();
-    if order.is_empty() {
-        return Ok(None);
-    }
-    order.sort_by(|x, y| x.1.unwrap_or(x.2).total_cmp(&y.1.unwrap_or(y.2)));
+    order.sort_by(|x, y| {
+        x.first
+            .unwrap_or(x.end)
+            .total_cmp(&y.first.unwrap_or(y.end))
+    });
+    order
+}
+
+/// Run the searches in `order` on the accepted step that ends at `b`; every search after a
+/// crossing found is bounded by it (or dismissed by the function's value there).
+fn search_in_order(
+    stepper: &mut Stepper<'_>,
+    events: &[&dyn EventFunction],
+    at_start: &[f64],
+    order: &[Search],
+    b: StepPoint,
+) -> Result<Option<Located>, LegFailure> {
     let mut best: Option<Located> = None;
-    for (index, first, search_end) in order {
+    for &Search {
+        index,
+        first,
+        end: search_end,
+    } in order
+    {
         let event = events[index];
         let ga = at_start[index];
         let (mut end, mut g_end, mut y_end) = (b.t, event.value(b.t, &b.y), b.y);
@@ -287,7 +327,8 @@ pub fn locate_first(
             }
             (end, g_end, y_end) = (found.time_s, g_found, found.state);
         }
-        let (time_s, state) = bracket(&mut stepper, event, (a.t, ga), (end, g_end, y_end), first)?;
+        let (ta, _) = stepper.start;
+        let (time_s, state) = bracket(stepper, event, (ta, ga), (end, g_end, y_end), first)?;
         let earlier = best
             .as_ref()
             .is_none_or(|f| (time_s, index) < (f.time_s, f.index));
@@ -300,10 +341,7 @@ pub fn locate_first(
             });
         }
     }
-    Ok(best.map(|mut found| {
-        found.stats = stepper.stats;
-        found
-    }))
+    Ok(best)
 }
 
 /// The functions among `events` that do not change sign over the step (not in `changing`)

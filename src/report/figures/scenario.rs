@@ -75,6 +75,23 @@ pub fn points(traj: &Trajectory, x: Quantity, y: Quantity) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The thrust program's name, or its segments' names when the file gave it none.
+fn program_name(sc: &Scenario) -> String {
+    if !sc.program.name.is_empty() {
+        return sc.program.name.clone();
+    }
+    let segments: Vec<&str> = sc
+        .program
+        .segments
+        .iter()
+        .map(|s| s.name.as_str())
+        .collect();
+    match segments.as_slice() {
+        [] => "none".to_string(),
+        names => format!("an unnamed program (segments: {})", names.join(", ")),
+    }
+}
+
 /// The models a run used, for its plots' captions.
 pub fn caption(sc: &Scenario) -> String {
     let aero: Vec<String> = sc
@@ -89,7 +106,7 @@ pub fn caption(sc: &Scenario) -> String {
         sc.name,
         sc.file.display(),
         sc.atmosphere.source(),
-        sc.program.name,
+        program_name(sc),
         if aero.is_empty() {
             "none".to_string()
         } else {
