@@ -282,6 +282,10 @@ fn included_as(
     (from, at): (&Path, Location),
     text: &str,
 ) -> InputError {
+    // Nothing to annotate: the file is not read again as the other kinds.
+    if e.diagnostics.is_empty() {
+        return e;
+    }
     let reads_as = |kind: &str| {
         let here = Path::new("included");
         match kind {
