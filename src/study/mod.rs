@@ -387,33 +387,7 @@ fn build_monte_carlo(
                 continue;
             }
         };
-        let law = match (&d.normal, &d.uniform, &d.truncated_normal) {
-            (Some(s), None, None) => width(base, &unit, &s.value)
-                .map(|sigma| monte_carlo::Law::Normal { sigma })
-                .map_err(|e| (s.referenced, e)),
-            (None, Some(s), None) => width(base, &unit, &s.value)
-                .map(|half_width| monte_carlo::Law::Uniform { half_width })
-                .map_err(|e| (s.referenced, e)),
-            (None, None, Some(t)) => {
-                if t.limit.is_nan() || t.limit < 0.5 || t.limit.is_infinite() {
-                    Err((
-                        t.sigma.referenced,
-                        "limit must be at least 0.5 standard deviations".into(),
-                    ))
-                } else {
-                    width(base, &unit, &t.sigma.value)
-                        .map(|sigma| monte_carlo::Law::TruncatedNormal {
-                            sigma,
-                            limit: t.limit,
-                        })
-                        .map_err(|e| (t.sigma.referenced, e))
-                }
-            }
-            _ => Err((
-                d.set.referenced,
-                "give one of `normal`, `uniform`, `truncated_normal`".into(),
-            )),
-        };
+        let law = dispersion_law(d, base, &unit);
         match law {
             Ok(law) => dispersions.push(monte_carlo::Dispersion {
                 name: d.name.clone().unwrap_or_else(|| paths[0].to_string()),
@@ -430,6 +404,43 @@ fn build_monte_carlo(
         seed: m.seed,
         dispersions,
     })
+}
+
+/// The law of dispersion `d` about the written value `base` (in `unit`): exactly one of
+/// `normal`, `uniform`, `truncated_normal`, its width read in the field's own unit; the
+/// error's place and message otherwise.
+fn dispersion_law(
+    d: &raw::study::DispersionFile,
+    base: f64,
+    unit: &str,
+) -> Result<monte_carlo::Law, (serde_saphyr::Location, String)> {
+    match (&d.normal, &d.uniform, &d.truncated_normal) {
+        (Some(s), None, None) => width(base, unit, &s.value)
+            .map(|sigma| monte_carlo::Law::Normal { sigma })
+            .map_err(|e| (s.referenced, e)),
+        (None, Some(s), None) => width(base, unit, &s.value)
+            .map(|half_width| monte_carlo::Law::Uniform { half_width })
+            .map_err(|e| (s.referenced, e)),
+        (None, None, Some(t)) => {
+            if t.limit.is_nan() || t.limit < 0.5 || t.limit.is_infinite() {
+                Err((
+                    t.sigma.referenced,
+                    "limit must be at least 0.5 standard deviations".into(),
+                ))
+            } else {
+                width(base, unit, &t.sigma.value)
+                    .map(|sigma| monte_carlo::Law::TruncatedNormal {
+                        sigma,
+                        limit: t.limit,
+                    })
+                    .map_err(|e| (t.sigma.referenced, e))
+            }
+        }
+        _ => Err((
+            d.set.referenced,
+            "give one of `normal`, `uniform`, `truncated_normal`".into(),
+        )),
+    }
 }
 
 fn build_sensitivity(

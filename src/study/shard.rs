@@ -66,6 +66,16 @@ pub fn description(study: &Study, sh: Shard, first: usize, last: usize) -> Vec<u
 /// The shard folders of `study` under `reports`, in order; an error names a missing shard,
 /// shards of different splits, or a shard of another version of the study.
 pub fn find(study: &Study, reports: &Path) -> Result<Vec<PathBuf>, String> {
+    let found = listed(study, reports)?;
+    complete(study, reports, &found)?;
+    for (s, path) in &found {
+        current(study, *s, path)?;
+    }
+    Ok(found.into_iter().map(|(_, p)| p).collect())
+}
+
+/// The shard folders of `study` in `reports`, by split and index.
+fn listed(study: &Study, reports: &Path) -> Result<Vec<(Shard, PathBuf)>, String> {
     let prefix = format!("{}.shard-", study.name);
     let entries = std::fs::read_dir(reports).map_err(|e| {
         format!(
@@ -95,6 +105,11 @@ pub fn find(study: &Study, reports: &Path) -> Result<Vec<PathBuf>, String> {
         ));
     }
     found.sort_by_key(|(s, _)| (s.n, s.k));
+    Ok(found)
+}
+
+/// Refuse shards of different splits, or a split with a shard missing.
+fn complete(study: &Study, reports: &Path, found: &[(Shard, PathBuf)]) -> Result<(), String> {
     let splits: std::collections::BTreeSet<usize> = found.iter().map(|(s, _)| s.n).collect();
     if splits.len() > 1 {
         let shown: Vec<String> = found
@@ -125,26 +140,29 @@ pub fn find(study: &Study, reports: &Path) -> Result<Vec<PathBuf>, String> {
             if missing.len() > 1 { "are" } else { "is" }
         ));
     }
-    for (s, path) in &found {
-        let text = std::fs::read_to_string(path.join("shard.json"))
-            .map_err(|e| format!("{}: {}", path.display(), crate::files::plain_io_error(&e)))?;
-        let v: serde_json::Value =
-            serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-        let (first, last) = s.slice(study.members);
-        let ok = v["members"] == json!(study.members)
-            && v["first_member"] == json!(first)
-            && v["end_member"] == json!(last)
-            && v["study"] == json!(study.name);
-        if !ok {
-            return Err(format!(
-                "{}: this shard was run from another version of study {} ({} members now)",
-                path.display(),
-                study.name,
-                study.members
-            ));
-        }
+    Ok(())
+}
+
+/// Refuse a shard whose `shard.json` was written by another version of `study`.
+fn current(study: &Study, s: Shard, path: &Path) -> Result<(), String> {
+    let text = std::fs::read_to_string(path.join("shard.json"))
+        .map_err(|e| format!("{}: {}", path.display(), crate::files::plain_io_error(&e)))?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let (first, last) = s.slice(study.members);
+    let ok = v["members"] == json!(study.members)
+        && v["first_member"] == json!(first)
+        && v["end_member"] == json!(last)
+        && v["study"] == json!(study.name);
+    if !ok {
+        return Err(format!(
+            "{}: this shard was run from another version of study {} ({} members now)",
+            path.display(),
+            study.name,
+            study.members
+        ));
     }
-    Ok(found.into_iter().map(|(_, p)| p).collect())
+    Ok(())
 }
 
 #[cfg(test)]
