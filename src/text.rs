@@ -72,6 +72,24 @@ pub fn counted(n: usize, noun: &str) -> String {
     }
 }
 
+/// The shortest of `candidates` that `given` is with whole words left out: every word of
+/// `given` (split at `_`) appears in the candidate's words in the same order, and the
+/// candidate has more of them (`nose_angle` is `nose_half_angle` without `half`). A better
+/// "did you mean" than the edit distance for such a name, which would pick `nose_length`.
+pub fn with_words_left_out<'c>(
+    given: &str,
+    candidates: impl Iterator<Item = &'c str>,
+) -> Option<&'c str> {
+    let words: Vec<&str> = given.split('_').filter(|w| !w.is_empty()).collect();
+    candidates
+        .filter(|c| {
+            let mut theirs = c.split('_');
+            let fewer = c.split('_').count() > words.len();
+            fewer && words.iter().all(|w| theirs.any(|t| t == *w))
+        })
+        .min_by_key(|c| (c.len(), *c))
+}
+
 /// Levenshtein distance between `a` and `b` (by characters), for "did you mean" hints.
 pub fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();
@@ -102,6 +120,17 @@ pub fn is_folder_name(name: &str) -> bool {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_name_with_words_left_out_finds_the_longer_name() {
+        let keys = ["nose_length", "nose_half_angle", "diameter", "length"];
+        let pick = |given| with_words_left_out(given, keys.iter().copied());
+        assert_eq!(pick("nose_angle"), Some("nose_half_angle"));
+        assert_eq!(pick("half_angle"), Some("nose_half_angle"));
+        assert_eq!(pick("angle_nose"), None); // words out of order
+        assert_eq!(pick("nose_length"), None); // nothing longer holds it
+        assert_eq!(pick("lenght"), None);
+    }
+
     use super::*;
 
     #[test]

@@ -273,6 +273,9 @@ fn did_you_mean(message: &str) -> Option<String> {
         return None; // no name is that long; and the distance would take a while
     }
     let candidates = expected.split('`').skip(1).step_by(2);
+    if let Some(longer) = crate::text::with_words_left_out(given, candidates.clone()) {
+        return Some(longer.to_string());
+    }
     let (best, distance) = candidates
         .map(|c| (c, crate::text::edit_distance(given, c)))
         .min_by_key(|&(c, d)| (d, c.len()))?;
