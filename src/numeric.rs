@@ -1,5 +1,20 @@
 //! Small numerical tools shared by the models.
 
+/// The cubic Hermite basis at s in [0, 1]: [h00, h10, h01, h11] with h00 = 2s^3 - 3s^2 + 1,
+/// h10 = s^3 - 2s^2 + s, h01 = 3s^2 - 2s^3, h11 = s^3 - s^2, so that
+/// p(s) = h00 y0 + h10 w d0 + h01 y1 + h11 w d1 takes the values y and slopes d (per unit of
+/// x, over an interval of width w) at both ends (Hairer, Norsett & Wanner, *Solving ODEs I*,
+/// Section II.6).
+pub fn cubic_hermite_basis(s: f64) -> [f64; 4] {
+    let (s2, s3) = (s * s, s * s * s);
+    [
+        2.0 * s3 - 3.0 * s2 + 1.0,
+        s3 - 2.0 * s2 + s,
+        3.0 * s2 - 2.0 * s3,
+        s3 - s2,
+    ]
+}
+
 /// Where `x` falls in `grid` (strictly increasing): index of the left node and the weight
 /// of the right one, with `x` clamped to the grid's ends (a NaN gives the first node).
 pub fn bracket(grid: &[f64], x: f64) -> (usize, f64) {

@@ -26,12 +26,8 @@ pub fn hermite_join(
 /// Cubic Hermite polynomial on [x0, x1] with values y and slopes d at the ends.
 pub fn hermite(x: f64, (x0, y0, d0): (f64, f64, f64), (x1, y1, d1): (f64, f64, f64)) -> f64 {
     let w = x1 - x0;
-    let s = (x - x0) / w;
-    let (s2, s3) = (s * s, s * s * s);
-    (2.0 * s3 - 3.0 * s2 + 1.0) * y0
-        + (s3 - 2.0 * s2 + s) * w * d0
-        + (-2.0 * s3 + 3.0 * s2) * y1
-        + (s3 - s2) * w * d1
+    let [h00, h10, h01, h11] = crate::numeric::cubic_hermite_basis((x - x0) / w);
+    h00 * y0 + h10 * w * d0 + h01 * y1 + h11 * w * d1
 }
 
 /// Monotone piecewise-cubic interpolation through `points` (increasing x), held at the ends:

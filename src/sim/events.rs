@@ -80,11 +80,8 @@ pub fn excursion(a: StepEnd<'_>, b: StepEnd<'_>, i: usize, threshold: f64) -> Op
         [(-qb - r) / (2.0 * qa), (-qb + r) / (2.0 * qa)]
     };
     let p = |s: f64| {
-        let (s2, s3) = (s * s, s * s * s);
-        (2.0 * s3 - 3.0 * s2 + 1.0) * ya
-            + (s3 - 2.0 * s2 + s) * fa
-            + (3.0 * s2 - 2.0 * s3) * yb
-            + (s3 - s2) * fb
+        let [h00, h10, h01, h11] = crate::numeric::cubic_hermite_basis(s);
+        h00 * ya + h10 * fa + h01 * yb + h11 * fb
     };
     roots
         .into_iter()

@@ -82,16 +82,10 @@ struct Hermite {
 
 impl Hermite {
     /// y(t) = h00 y_a + h10 h f_a + h01 y_b + h11 h f_b, with s = (t - t_a)/h and the cubic
-    /// Hermite basis h00 = 2s^3 - 3s^2 + 1, h10 = s^3 - 2s^2 + s, h01 = 3s^2 - 2s^3,
-    /// h11 = s^3 - s^2.
+    /// Hermite basis ([`crate::numeric::cubic_hermite_basis`]).
     fn at(&self, t: f64) -> StateVector {
         let h = self.b.t - self.a.t;
-        let s = (t - self.a.t) / h;
-        let (s2, s3) = (s * s, s * s * s);
-        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
-        let h10 = s3 - 2.0 * s2 + s;
-        let h01 = 3.0 * s2 - 2.0 * s3;
-        let h11 = s3 - s2;
+        let [h00, h10, h01, h11] = crate::numeric::cubic_hermite_basis((t - self.a.t) / h);
         self.a.y * h00 + self.fa * (h10 * h) + self.b.y * h01 + self.fb * (h11 * h)
     }
 
