@@ -51,6 +51,7 @@ fn build_up_coefficients(bencher: divan::Bencher, evaluation: Evaluation) {
         alpha_rad: 0.1,
         reynolds_per_m: 2e7,
         temperature_k: 220.0,
+        branch_mach: 3.3,
     };
     bencher.bench_local(|| vehicle.aerodynamics.coefficients(black_box(&condition)));
 }

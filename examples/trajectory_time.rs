@@ -53,4 +53,13 @@ fn main() {
         end.state.range_m,
         end.state.altitude_m
     );
+    if args.get(5).is_some_and(|a| a == "events") {
+        for e in &t.events {
+            let s = &e.sample.state;
+            println!(
+                "{:>16} t {:.12e} s  altitude {:.12e} m  range {:.12e} m  V {:.12e} m/s",
+                e.name, e.sample.time_s, s.altitude_m, s.range_m, s.velocity_m_s
+            );
+        }
+    }
 }

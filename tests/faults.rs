@@ -120,12 +120,12 @@ fn a_flight_path_needs_a_speed() {
     assert!(message.contains("starts on the vertical"), "{message}");
 }
 
-/// Dop853 results converge as the tolerance tightens: the apogee altitude of a powered
-/// vertical flight through the 1976 atmosphere with the thesis's drag build-up moves by less
-/// each decade. (How close the 1e-10 result comes to the 1e-12 one is limited by the
-/// build-up's C1 joins in Mach, at M 0.8, 1.0, 1.2 and 1.25, which the steps cross: 1.4 mm
-/// here, see docs/performance.md; a right-hand side without kinks converges to 10
-/// micrometres, `tests/atmosphere_pieces.rs`.)
+/// Dop853 results converge as the tolerance tightens: the apogee altitude (270 km) of a
+/// powered vertical flight through the 1976 atmosphere with the thesis's drag build-up is
+/// within 0.1 mm of its 1e-12 value at every tolerance from 1e-6 to 1e-10. That needs legs
+/// locked to pieces of the atmosphere and of the build-up's Mach range (its transonic
+/// joins and the knots of Love's base-pressure spline, `aero::MachPiece`): with the steps
+/// crossing those joins the 1e-10 result was 1.4 mm away (docs/performance.md).
 #[test]
 fn results_converge_as_the_tolerance_tightens() {
     let apogee = |tol: &str| {
@@ -141,11 +141,11 @@ fn results_converge_as_the_tolerance_tightens() {
         .iter()
         .map(|t| apogee(t))
         .collect();
-    let gaps: Vec<f64> = values.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
     println!("apogee by tolerance: {values:?}");
+    let converged = values[3];
     assert!(
-        gaps[1] <= gaps[0] + 1e-9 && gaps[2] <= gaps[1] + 1e-9,
-        "{gaps:?}"
+        values.iter().all(|v| (v - converged).abs() < 1e-4),
+        "{values:?}"
     );
 }
 

@@ -7,7 +7,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::path::Path;
-use wingrange::aero::{AeroModel, Evaluation};
+use wingrange::aero::{AeroModel, Evaluation, MachPiece};
 use wingrange::atmosphere::Piece;
 use wingrange::guidance::Mode;
 use wingrange::scenario::{Scenario, Schedule, ScheduleAxis, load};
@@ -129,15 +129,21 @@ fn evaluate_everywhere(sc: &Scenario) -> (u64, u64) {
         Piece::whole(environment.atmosphere),
         Piece::at(environment.atmosphere, 30_000.0, true, true),
     ];
+    // The whole Mach range, and the transonic piece between the bridge's ends continued.
+    let mach_pieces = [
+        MachPiece::WHOLE,
+        MachPiece::at(&[0.8, 1.0, 1.2, 1.25], 1.1, || true),
+    ];
     let pass = |sum: &mut f64| -> u64 {
         let mut dy = StateVector::zeros();
         let mut evaluations = 0;
         for &mode in &modes {
             for &segment in &segments {
-                for air in airs {
+                for (air, mach_piece) in airs.into_iter().zip(mach_pieces) {
                     let dynamics = Dynamics {
                         environment,
                         air,
+                        mach_piece,
                         mode,
                         segment,
                         scaling,

@@ -78,22 +78,33 @@ pub const LOVE_1957: [(f64, f64); 14] = [
     (8.0, 0.018),
 ];
 
-/// Love's curve ([`LOVE_1957`]) for M >= 1: monotone piecewise-cubic interpolation between
-/// the points (Fritsch-Carlson, [`crate::aero::smooth::monotone_cubic`]: C1, and decreasing
-/// like the table). Above M 8, the table's end, the
+/// Love's curve ([`LOVE_1957`]) for M >= 1: the not-a-knot cubic spline through the points
+/// ([`crate::aero::smooth::spline_curvatures`]: C2, so an integration step that crosses a
+/// point sees no jump in the second derivative; it decreases like the table, which a test
+/// checks on a fine grid). Above M 8, the table's end, the
 /// base-to-free-stream pressure ratio is held at its M 8 value, P_b/P_inf = 0.1936 (an
 /// assumption): C_pb = -0.8064 * 2/(gamma M^2), a fixed fraction of the vacuum limit.
 pub fn love_supersonic(mach: f64) -> f64 {
+    love_on(mach, mach)
+}
+
+/// [`love_supersonic`] at `mach` with the formula `branch` picks: the spline's cell that
+/// holds `branch`, its cubic continued past the cell, or the held pressure ratio from M 8
+/// (each point of the table is a join, [`BaseCorrelation::joins`]).
+fn love_on(mach: f64, branch: f64) -> f64 {
     let (m_first, c_first) = LOVE_1957[0];
     let (m_last, c_last) = LOVE_1957[LOVE_1957.len() - 1];
-    if mach <= m_first {
+    if branch <= m_first {
         return -c_first;
     }
-    if mach >= m_last {
+    if branch >= m_last {
         let ratio_last = 1.0 - c_last * 0.5 * GAMMA_AIR * m_last * m_last;
         return from_pressure_ratio(mach, ratio_last);
     }
-    -crate::aero::smooth::monotone_cubic(&LOVE_1957, mach)
+    static CURVATURES: std::sync::OnceLock<Vec<f64>> = std::sync::OnceLock::new();
+    let c = CURVATURES.get_or_init(|| crate::aero::smooth::spline_curvatures(&LOVE_1957));
+    let cell = LOVE_1957.partition_point(|p| p.0 <= branch) - 1;
+    -crate::aero::smooth::spline_cell(&LOVE_1957, c, cell.min(LOVE_1957.len() - 2), mach)
 }
 
 /// McCoy's base pressure for M > 1 (BRL, like Charters' Ref. 10): R. L. McCoy, "MC DRAG - a
@@ -125,14 +136,19 @@ pub fn fleeman_supersonic(mach: f64) -> f64 {
 }
 
 /// The subsonic fit below M 1, `supersonic` from M 1.25, and between them the cubic Hermite
-/// join of the two (their values and slopes at M 1 and M 1.25; an assumption, C1).
+/// join of the two (their values and slopes at M 1 and M 1.25; an assumption, C1), with
+/// the formula `branch` picks ([`crate::aero::smooth::hermite_join`]).
 /// Negative Mach numbers count as their magnitude.
-fn joined(mach: f64, supersonic: fn(f64) -> f64) -> f64 {
+/// `supersonic(mach, branch)` picks its own formula by `branch` from M 1.25 up, and by the
+/// Mach number it is evaluated at when the branch lies below (the bridge's slope there).
+fn joined((mach, branch): (f64, f64), supersonic: fn(f64, f64) -> f64) -> f64 {
+    let b = branch.abs();
     crate::aero::smooth::hermite_join(
         mach.abs(),
+        b,
         (SUBSONIC_END_MACH, SUPERSONIC_START_MACH),
         subsonic_unclamped,
-        supersonic,
+        |m| supersonic(m, if b >= SUPERSONIC_START_MACH { b } else { m }),
     )
 }
 
@@ -143,22 +159,34 @@ fn subsonic_unclamped(mach: f64) -> f64 {
 
 /// Love (1957) supersonic ([`love_supersonic`]), joined to the subsonic fit, for any M.
 pub fn love_1957(mach: f64) -> f64 {
-    joined(mach, love_supersonic)
+    joined((mach, mach), love_on)
 }
 
 /// McCoy (1981) supersonic ([`mccoy_supersonic`]), joined to the subsonic fit, for any M.
 pub fn mccoy_1981(mach: f64) -> f64 {
-    joined(mach, mccoy_supersonic)
+    joined((mach, mach), |m, _| mccoy_supersonic(m))
 }
 
 /// Fleeman (2001) / Niskanen (2009) for any M: [`subsonic`] to M 1, [`fleeman_supersonic`]
 /// above. The two halves meet at -C_pb = 0.25 at M 1, so no bridge is needed.
 pub fn fleeman_2001(mach: f64) -> f64 {
-    let m = mach.abs();
-    if m <= SUBSONIC_END_MACH {
-        subsonic(m)
+    fleeman_on((mach, mach))
+}
+
+/// Where Fleeman's -0.25/M meets the vacuum limit -2/(gamma M^2).
+const FLEEMAN_CAP_MACH: f64 = 2.0 / (0.25 * GAMMA_AIR);
+
+/// [`fleeman_2001`] at `mach` with the formula `branch` picks: the subsonic fit up to M 1,
+/// -0.25/M up to [`FLEEMAN_CAP_MACH`], the vacuum limit above (each formula continued as
+/// itself past its range; [`crate::aero::MachPiece`]).
+fn fleeman_on((mach, branch): (f64, f64)) -> f64 {
+    let (m, b) = (mach.abs(), branch.abs());
+    if b <= SUBSONIC_END_MACH {
+        subsonic_unclamped(m)
+    } else if b < FLEEMAN_CAP_MACH {
+        -0.25 / m
     } else {
-        fleeman_supersonic(m)
+        vacuum_limit(m)
     }
 }
 
@@ -197,10 +225,35 @@ impl BaseCorrelation {
                 kinks.extend(LOVE_1957.iter().map(|p| p.0));
             }
             Self::McCoy1981 => kinks.push(SUPERSONIC_START_MACH),
-            // Where -0.25/M meets the vacuum limit -2/(gamma M^2).
-            Self::Fleeman2001 => kinks.push(2.0 / (0.25 * GAMMA_AIR)),
+            Self::Fleeman2001 => kinks.push(FLEEMAN_CAP_MACH),
         }
         kinks
+    }
+
+    /// The Mach numbers at which the correlation changes formula (C1 or C0 there), for
+    /// [`crate::aero::MachPiece`]: the subsonic fit's end and the supersonic formula's
+    /// start or cap; for Love, every point of its table (the knots of its spline, whose
+    /// third derivative jumps there, and the table's end at M 8).
+    pub fn joins(self) -> Vec<f64> {
+        match self {
+            Self::Love1957 => {
+                let mut joins = vec![SUBSONIC_END_MACH];
+                joins.extend(LOVE_1957.iter().skip(1).map(|p| p.0));
+                joins
+            }
+            Self::McCoy1981 => vec![SUBSONIC_END_MACH, SUPERSONIC_START_MACH],
+            Self::Fleeman2001 => vec![SUBSONIC_END_MACH, FLEEMAN_CAP_MACH],
+        }
+    }
+
+    /// C_pb at `mach` with the formula `branch` picks (`mach` itself
+    /// off a leg; [`crate::aero::MachPiece`]).
+    pub fn coefficient_on(self, mach: f64, branch: f64) -> f64 {
+        match self {
+            Self::Love1957 => joined((mach, branch), love_on),
+            Self::McCoy1981 => joined((mach, branch), |m, _| mccoy_supersonic(m)),
+            Self::Fleeman2001 => fleeman_on((mach, branch)),
+        }
     }
 
     /// Short name for reports.
@@ -246,6 +299,27 @@ mod tests {
 
     fn close(got: f64, want: f64, rel: f64) -> bool {
         (got - want).abs() <= rel * want.abs()
+    }
+
+    /// The spline through Love's points passes through them and decreases between them as
+    /// the table does; against the monotone (Fritsch-Carlson) cubic through the same points
+    /// it differs by less than 1.5 % of -C_pb (the two readings of one digitised curve).
+    #[test]
+    fn love_spline_decreases_and_stays_near_the_monotone_cubic() {
+        for &(m, c) in &LOVE_1957 {
+            assert!((love_supersonic(m) + c).abs() < 1e-15, "{m}");
+        }
+        let mut previous = -love_supersonic(1.0);
+        let mut largest: f64 = 0.0;
+        for k in 1..=7000 {
+            let m = 1.0 + k as f64 * 1e-3;
+            let v = -love_supersonic(m);
+            assert!(v < previous, "not decreasing at M {m}");
+            previous = v;
+            let fc = crate::aero::smooth::monotone_cubic(&LOVE_1957, m);
+            largest = largest.max((v - fc).abs() / fc);
+        }
+        assert!(largest < 0.015, "{largest}");
     }
 
     #[test]

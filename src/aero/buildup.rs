@@ -19,11 +19,14 @@
 //! the subsonic and supersonic values and slopes at those two Mach numbers: C_D and C_L are
 //! finite and continuously differentiable for 0 <= M <= 10: the tabulated components (the
 //! base pressure's data points, the nose wave drag sampled every 0.01 in Mach) are
-//! interpolated by C1 cubics ([`smooth`]). Friction is C_f = 0.002 on wetted
+//! interpolated by C2 cubic splines ([`smooth`]). The Mach numbers where a formula changes
+//! ([`BuildUp::joins`]) bound the pieces a leg is locked to ([`MachPiece`]). Friction is
+//! C_f = 0.002 on wetted
 //! area for the body and on planform area for wing and tail (Section IV's "based on wing
 //! area"), or a Reynolds-number-dependent C_f when the vehicle asks for it.
 
-use super::base_pressure::{BaseCorrelation, base_pressure_coefficient};
+use super::MachPiece;
+use super::base_pressure::BaseCorrelation;
 use super::buildup_table::{BuildUpTable, MachTerms};
 use super::{conical, friction, smooth};
 use crate::atmosphere::Ambient;
@@ -47,60 +50,30 @@ pub const SUBSONIC_FORM_DRAG: f64 = 0.001;
 
 /// Value of `sub` below `SUBSONIC_LIMIT`, of `sup` above `SUPERSONIC_LIMIT`, and between them the
 /// cubic Hermite polynomial through both ends' values and slopes, so the result is
-/// C1-continuous in Mach number ([`smooth::hermite_join`]).
-pub fn bridged(mach: f64, sub: impl Fn(f64) -> f64, sup: impl Fn(f64) -> f64) -> f64 {
-    smooth::hermite_join(mach, (SUBSONIC_LIMIT, SUPERSONIC_LIMIT), sub, sup)
+/// C1-continuous in Mach number ([`smooth::hermite_join`]); `branch` picks the formula
+/// (`mach` itself off a leg).
+pub fn bridged(
+    (mach, branch): (f64, f64),
+    sub: impl Fn(f64) -> f64,
+    sup: impl Fn(f64) -> f64,
+) -> f64 {
+    smooth::hermite_join(mach, branch, (SUBSONIC_LIMIT, SUPERSONIC_LIMIT), sub, sup)
+}
+
+/// The build-up's joins under base correlation `base`, increasing ([`BuildUp::joins`]).
+fn mach_joins(base: BaseCorrelation) -> Vec<f64> {
+    let mut joins = vec![SUBSONIC_LIMIT, SUPERSONIC_LIMIT];
+    joins.extend(base.joins());
+    joins.sort_by(f64::total_cmp);
+    joins.dedup();
+    joins
 }
 
 fn beta(mach: f64) -> f64 {
     (mach * mach - 1.0).max(0.0).sqrt()
 }
 
-/// A coefficient sampled on a uniform Mach grid and interpolated by cubic Hermite polynomials
-/// with centred-difference slopes (C1; held at the ends): for the component models that are
-/// expensive to evaluate (conical flow).
-#[derive(Debug, Clone, PartialEq)]
-pub struct MachSeries {
-    pub start: f64,
-    pub step: f64,
-    pub values: Vec<f64>,
-}
-
-impl MachSeries {
-    /// Sample `f` on [start, end] every `step`.
-    pub fn sample(start: f64, end: f64, step: f64, mut f: impl FnMut(f64) -> f64) -> Self {
-        let n = ((end - start) / step).round() as usize + 1;
-        MachSeries {
-            start,
-            step,
-            values: (0..n).map(|i| f(start + step * i as f64)).collect(),
-        }
-    }
-
-    pub fn value(&self, mach: f64) -> f64 {
-        let n = self.values.len();
-        if n == 0 {
-            return 0.0;
-        }
-        if n == 1 {
-            return self.values[0];
-        }
-        let x = ((mach - self.start) / self.step).clamp(0.0, (n - 1) as f64);
-        let i = (x.floor() as usize).min(n - 2);
-        let v = &self.values;
-        // Slopes per grid step: centred differences inside, one-sided at the ends.
-        let slope = |k: usize| match k {
-            0 => v[1] - v[0],
-            k if k == n - 1 => v[n - 1] - v[n - 2],
-            k => 0.5 * (v[k + 1] - v[k - 1]),
-        };
-        smooth::hermite(
-            x,
-            (i as f64, v[i], slope(i)),
-            ((i + 1) as f64, v[i + 1], slope(i + 1)),
-        )
-    }
-}
+pub use super::mach_series::MachSeries;
 
 /// How skin friction is modelled.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -121,6 +94,9 @@ pub struct FlightCondition {
     pub reynolds_per_m: f64,
     /// Ambient temperature, K.
     pub temperature_k: f64,
+    /// The Mach number that picks each join's formula ([`smooth::hermite_join`]): `mach`
+    /// itself, or on a leg locked to a [`MachPiece`], a Mach number inside the piece.
+    pub branch_mach: f64,
 }
 
 impl FlightCondition {
@@ -134,6 +110,20 @@ impl FlightCondition {
             reynolds_per_m: ambient.density_kg_m3 * speed
                 / friction::sutherland_viscosity(ambient.temperature_k),
             temperature_k: ambient.temperature_k,
+            branch_mach: mach,
+        }
+    }
+
+    /// The flight's Mach number and the one that picks the joins' formulas.
+    pub fn machs(&self) -> (f64, f64) {
+        (self.mach, self.branch_mach)
+    }
+
+    /// The same condition evaluated with the formulas of `piece` ([`MachPiece::branch`]).
+    pub fn in_piece(self, piece: MachPiece) -> Self {
+        FlightCondition {
+            branch_mach: piece.branch(self.mach),
+            ..self
         }
     }
 
@@ -295,11 +285,11 @@ fn shipped_nose_series(half_angle_rad: f64) -> Option<MachSeries> {
     let (_, bits) = t::TAYLOR_MACCOLL
         .iter()
         .find(|(angle, _)| *angle == half_angle_rad.to_bits())?;
-    Some(MachSeries {
-        start: NOSE_GRID_START,
-        step: NOSE_GRID_STEP,
-        values: bits.iter().map(|b| f64::from_bits(*b)).collect(),
-    })
+    Some(MachSeries::new(
+        NOSE_GRID_START,
+        NOSE_GRID_STEP,
+        bits.iter().map(|b| f64::from_bits(*b)).collect(),
+    ))
 }
 
 /// Ratio of specific heats of the nose's conical flow.
@@ -349,6 +339,10 @@ pub struct BuildUp {
     pub evaluation: Evaluation,
     /// The table, when [`Evaluation::Tabulated`] asked for it.
     pub table: LazyTable,
+    /// The Mach numbers at which a formula changes with a jump in its second derivative,
+    /// increasing ([`MachPiece`]): the transonic bridge's ends and the base correlation's
+    /// joins.
+    pub joins: Vec<f64>,
 }
 
 impl BuildUp {
@@ -363,6 +357,7 @@ impl BuildUp {
             induced_factor: options.induced_factor,
             evaluation: options.evaluation,
             table: LazyTable::default(),
+            joins: mach_joins(options.base),
         })
     }
 
@@ -372,7 +367,7 @@ impl BuildUp {
         if let Some(found) = self.tabulated().and_then(|t| t.coefficients(self, c)) {
             return found;
         }
-        (self.drag(c).total(), self.lift(c.mach, c.alpha_rad))
+        (self.drag(c).total(), self.lift_at(c))
     }
 
     /// The vehicle's table if it is evaluated from one, built on first use (once per
@@ -471,7 +466,7 @@ impl BuildUp {
         let to_d2 = s.area_m2 / self.d2();
         let friction = self.surface_friction(s, c);
         let factor = wave_drag_factor(s.thickness_ratio);
-        let wave = bridged(c.mach, |_| SUBSONIC_FORM_DRAG, |m| factor / beta(m)) * to_d2;
+        let wave = bridged(c.machs(), |_| SUBSONIC_FORM_DRAG, |m| factor / beta(m)) * to_d2;
         (friction, wave)
     }
 
@@ -481,8 +476,8 @@ impl BuildUp {
         let mut out = DragBreakdown {
             body_friction: self.friction_coefficient(c, g.body.length_m) * g.body.wetted_area_m2()
                 / self.d2(),
-            nose_wave: bridged(c.mach, |_| 0.0, |m| self.nose_wave.value(m)) * FRAC_PI_4,
-            base: -base_pressure_coefficient(self.base, c.mach) * FRAC_PI_4,
+            nose_wave: bridged(c.machs(), |_| 0.0, |m| self.nose_wave.value(m)) * FRAC_PI_4,
+            base: -self.base.coefficient_on(c.mach, c.branch_mach) * FRAC_PI_4,
             ..DragBreakdown::default()
         };
         if let Some(t) = &g.tail {
@@ -491,7 +486,7 @@ impl BuildUp {
         if let Some(w) = &g.wing {
             (out.wing_friction, out.wing_wave) = self.surface_terms(w, c);
             let k = self.induced_factor;
-            let per_alpha2 = bridged(c.mach, |_| 0.0, |m| k / beta(m));
+            let per_alpha2 = bridged(c.machs(), |_| 0.0, |m| k / beta(m));
             out.wing_induced = per_alpha2 * c.alpha_rad * c.alpha_rad * w.area_m2 / self.d2();
         }
         out
@@ -501,6 +496,11 @@ impl BuildUp {
     /// subsonic, 2 pi A / (2 + sqrt(4 + A^2 (1 - M^2 + tan^2 Lambda_c/2))) (USAF DATCOM
     /// 4.1.3.2, Eq. 4.1.3.2-a with kappa = 1); bridged between.
     pub fn wing_lift_slope(&self, mach: f64) -> f64 {
+        self.wing_lift_slope_on((mach, mach))
+    }
+
+    /// [`Self::wing_lift_slope`] at `mach` with the formula `branch` picks ([`bridged`]).
+    fn wing_lift_slope_on(&self, machs: (f64, f64)) -> f64 {
         let Some(w) = &self.geometry.wing else {
             return 0.0;
         };
@@ -512,13 +512,22 @@ impl BuildUp {
             let root = (4.0 + aspect * aspect * (1.0 - m * m + tan_half_chord.powi(2))).sqrt();
             2.0 * std::f64::consts::PI * aspect / (2.0 + root)
         };
-        bridged(mach, subsonic, |m| 4.0 / beta(m))
+        bridged(machs, subsonic, |m| 4.0 / beta(m))
     }
 
     /// C_L on d^2 at Mach `mach` and wing incidence `alpha_rad` (Section V).
     pub fn lift(&self, mach: f64, alpha_rad: f64) -> f64 {
+        self.lift_on((mach, mach), alpha_rad)
+    }
+
+    /// C_L on d^2 at flight condition `c` (its Mach number, incidence and branch).
+    pub fn lift_at(&self, c: &FlightCondition) -> f64 {
+        self.lift_on(c.machs(), c.alpha_rad)
+    }
+
+    fn lift_on(&self, machs: (f64, f64), alpha_rad: f64) -> f64 {
         let area = self.geometry.wing.map_or(0.0, |w| w.area_m2);
-        self.wing_lift_slope(mach) * alpha_rad * area / self.d2()
+        self.wing_lift_slope_on(machs) * alpha_rad * area / self.d2()
     }
 
     /// The wing incidence of maximum L/D: C_D0 = C_Di, i.e. alpha = sqrt(C_D0 / k') with
@@ -556,7 +565,7 @@ impl BuildUp {
             alpha_rad: alpha,
             ..*c
         };
-        Some(self.lift(c.mach, alpha) / self.drag(&at).total())
+        Some(self.lift_at(&at) / self.drag(&at).total())
     }
 }
 

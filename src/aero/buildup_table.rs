@@ -21,8 +21,8 @@
 //! The nodes are every [`MACH_STEP`] from 0 to [`MACH_END`], plus every point where the
 //! build-up itself is not smooth (the transonic bridge's ends at M 0.8 and 1.2, the base
 //! pressure correlation's data points and joins, the nose wave-drag series' grid), so each
-//! cell holds one smooth piece: where that piece is a cubic (the bridges, the monotone
-//! cubics of the base pressure and of the nose series), the table reproduces it to the
+//! cell holds one smooth piece: where that piece is a cubic (the bridges, the cells of the
+//! base pressure's and the nose series' splines), the table reproduces it to the
 //! slopes' rounding. Above [`MACH_END`] (outside the build-up's range, where the run warns)
 //! the exact build-up is evaluated. The measured error against the exact build-up is stated
 //! in docs/models.md and checked by `tests/aero_table.rs`.
@@ -94,16 +94,15 @@ impl BuildUpTable {
         }
     }
 
-    /// The interpolated terms at `mach`; `None` outside [0, [`MACH_END`]].
-    pub fn terms(&self, mach: f64) -> Option<MachTerms> {
+    /// The interpolated terms at `mach`, from the cell that holds `branch` (`mach` itself
+    /// off a leg; on a leg locked to a [`super::MachPiece`], a Mach number inside it, so
+    /// that past the piece's ends the piece's last cell is continued as its own cubic);
+    /// `None` outside [0, [`MACH_END`]].
+    pub fn terms(&self, mach: f64, branch: f64) -> Option<MachTerms> {
         if !(0.0..=MACH_END).contains(&mach) {
             return None;
         }
-        let j = ((mach / MACH_STEP) as usize).min(self.buckets.len() - 1);
-        let mut i = self.buckets[j] as usize;
-        while i + 1 < self.cells.len() && self.nodes[i + 1] <= mach {
-            i += 1;
-        }
+        let i = self.cell_of(branch.clamp(0.0, MACH_END));
         let (m0, m1) = (self.nodes[i], self.nodes[i + 1]);
         let s = (mach - m0) / (m1 - m0);
         let [a, k, l] = self.cells[i].map(|c| c[0] + s * (c[1] + s * (c[2] + s * c[3])));
@@ -112,6 +111,16 @@ impl BuildUpTable {
             induced_per_alpha2: k,
             lift_per_alpha: l,
         })
+    }
+
+    /// The index of the cell that holds `mach` (in [0, [`MACH_END`]]).
+    fn cell_of(&self, mach: f64) -> usize {
+        let j = ((mach / MACH_STEP) as usize).min(self.buckets.len() - 1);
+        let mut i = self.buckets[j] as usize;
+        while i + 1 < self.cells.len() && self.nodes[i + 1] <= mach {
+            i += 1;
+        }
+        i
     }
 
     /// Number of cells (for reports and tests).
@@ -127,7 +136,7 @@ impl BuildUpTable {
     /// (C_D, C_L) on d^2 at `c` from the table, the friction of `b` added exactly when it
     /// depends on the Reynolds number; `None` outside the table.
     pub fn coefficients(&self, b: &BuildUp, c: &FlightCondition) -> Option<(f64, f64)> {
-        let t = self.terms(c.mach)?;
+        let t = self.terms(c.mach, c.branch_mach)?;
         let alpha = c.alpha_rad;
         let friction = if self.friction_exact {
             b.friction_drag(c)

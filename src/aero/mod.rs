@@ -8,12 +8,15 @@ pub mod buildup;
 pub mod buildup_table;
 pub mod conical;
 pub mod friction;
+pub mod mach_piece;
+pub mod mach_series;
 mod nose_table;
 pub mod smooth;
 mod table;
 
 pub use buildup::{BuildUp, Evaluation, FlightCondition};
 pub use buildup_table::BuildUpTable;
+pub use mach_piece::MachPiece;
 pub use table::CoefficientTable;
 
 /// How closely [`Aerodynamics::incidence_for_lift`] solves for the incidence, rad.
@@ -46,6 +49,15 @@ impl Aerodynamics {
     /// flight only then.
     pub fn reads_temperature(&self) -> bool {
         matches!(&self.model, AeroModel::BuildUp(b) if b.friction_depends_on_reynolds())
+    }
+
+    /// The Mach numbers at which the coefficients change formula with a jump in their second
+    /// derivative ([`MachPiece`]: a leg flies between two of them); none for tables.
+    pub fn mach_joins(&self) -> &[f64] {
+        match &self.model {
+            AeroModel::BuildUp(b) => &b.joins,
+            AeroModel::Tables { .. } => &[],
+        }
     }
 
     /// (C_D, C_L) on the reference area at flight condition `c`.
@@ -87,7 +99,7 @@ impl Aerodynamics {
     /// its table.
     fn table_terms(&self, c: &FlightCondition) -> Option<buildup_table::MachTerms> {
         match &self.model {
-            AeroModel::BuildUp(b) => b.tabulated()?.terms(c.mach),
+            AeroModel::BuildUp(b) => b.tabulated()?.terms(c.mach, c.branch_mach),
             AeroModel::Tables { .. } => None,
         }
     }

@@ -17,7 +17,7 @@
 //! In a vertical phase theta is held at +/-90 deg and V is the signed speed along the
 //! vertical: dV/dt = (F - D sign V)/m - g, dtheta/dt = 0, dx/dt = 0, dy/dt = V.
 
-use crate::aero::{Aerodynamics, FlightCondition};
+use crate::aero::{Aerodynamics, FlightCondition, MachPiece};
 use crate::atmosphere::{Ambient, AtmosphereModel, Piece};
 use crate::earth::Earth;
 use crate::guidance::{Flight, Mode};
@@ -113,6 +113,9 @@ pub struct Dynamics<'a> {
     pub environment: Environment<'a>,
     /// The piece of the atmosphere's profile the leg flies in ([`Piece::whole`] off a leg).
     pub air: Piece,
+    /// The piece of the vehicle's Mach range whose formulas the leg evaluates
+    /// ([`MachPiece::WHOLE`] off a leg).
+    pub mach_piece: MachPiece,
     pub mode: Mode,
     pub segment: Option<&'a Segment>,
     pub scaling: Scaling,
@@ -137,7 +140,7 @@ impl Dynamics<'_> {
         let mach = speed / ambient.speed_of_sound_m_s;
         let theta = s.flight_path_angle_rad;
         let flight = Flight {
-            condition: FlightCondition::in_air(mach, 0.0, &ambient),
+            condition: FlightCondition::in_air(mach, 0.0, &ambient).in_piece(self.mach_piece),
             dynamic_pressure_pa: 0.5 * ambient.density_kg_m3 * speed * speed,
             reference_area_m2: env.aerodynamics.reference_area_m2,
             mass_kg: s.mass_kg,

@@ -52,15 +52,29 @@ pub type StepEnd<'a> = (f64, &'a StateVector, &'a StateVector);
 /// Ordinary Differential Equations I*, Section II.6) reaches an extremum past `threshold`,
 /// when both ends lie strictly on one side of it: the flight crossed the threshold and came
 /// back inside one step, which the signs of the step's ends alone do not show. `None`
-/// otherwise.
-///
-/// With s = (t - t_a)/h, p(s) = h00 y_a + h10 h f_a + h01 y_b + h11 h f_b, and
-/// dp/ds = A s^2 + B s + C, where A = 6 y_a + 3 h f_a - 6 y_b + 3 h f_b,
-/// B = -6 y_a - 4 h f_a + 6 y_b - 2 h f_b, C = h f_a.
+/// otherwise ([`scalar_excursion`]).
 pub fn excursion(a: StepEnd<'_>, b: StepEnd<'_>, i: usize, threshold: f64) -> Option<f64> {
-    let h = b.0 - a.0;
-    let (ya, yb) = (a.1[i] - threshold, b.1[i] - threshold);
-    let (fa, fb) = (h * a.2[i], h * b.2[i]);
+    scalar_excursion(
+        (a.0, b.0),
+        (a.1[i] - threshold, a.2[i]),
+        (b.1[i] - threshold, b.2[i]),
+    )
+}
+
+/// The time in the step from `ta` to `tb` at which the cubic Hermite interpolant of a value
+/// g, from its values and rates (g, dg/dt) at the step's ends, reaches an extremum on the
+/// other side of zero, when both ends lie strictly on one side; `None` otherwise.
+///
+/// With s = (t - t_a)/h, p(s) = h00 g_a + h10 h g'_a + h01 g_b + h11 h g'_b, and
+/// dp/ds = A s^2 + B s + C, where A = 6 g_a + 3 h g'_a - 6 g_b + 3 h g'_b,
+/// B = -6 g_a - 4 h g'_a + 6 g_b - 2 h g'_b, C = h g'_a.
+pub fn scalar_excursion(
+    (ta, tb): (f64, f64),
+    (ya, rate_a): (f64, f64),
+    (yb, rate_b): (f64, f64),
+) -> Option<f64> {
+    let h = tb - ta;
+    let (fa, fb) = (h * rate_a, h * rate_b);
     if !(h > 0.0 && ya * yb > 0.0) {
         return None;
     }
@@ -87,7 +101,7 @@ pub fn excursion(a: StepEnd<'_>, b: StepEnd<'_>, i: usize, threshold: f64) -> Op
         .into_iter()
         .filter(|&s| s > 0.0 && s < 1.0 && p(s) * ya <= 0.0)
         .reduce(f64::min)
-        .map(|s| a.0 + s * h)
+        .map(|s| ta + s * h)
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@
 //! one step past the event; the event itself is then located by [`super::locate`].
 
 use super::dynamics::{Dynamics, StateVector};
-use super::events::{crosses, departing_value, excursion};
+use super::events::{StepEnd, crosses, departing_value};
 use crate::scenario::Direction;
 use crate::scenario::{Method, SolverSettings};
 use nalgebra::SVector;
@@ -16,12 +16,18 @@ pub trait EventFunction {
     /// The value whose zero is the event.
     fn value(&self, t: f64, y: &StateVector) -> f64;
     fn direction(&self) -> Direction;
-    /// `Some((i, c))` when the function is state component `i` minus `c`: a step whose
-    /// interpolant of that component crosses `c` and comes back ([`excursion`]) is then a
-    /// crossing too (the bounds of a leg's piece of the atmosphere, whose formulas the leg
-    /// continues past them).
-    fn excursion_component(&self) -> Option<(usize, f64)> {
+    /// The time of the peak of an excursion past zero inside the accepted step `a` -> `b`
+    /// whose ends both lie on one side ([`super::events::excursion`]): a crossing too, for
+    /// a function the leg must not cross unseen (the ends of a leg's pieces of the
+    /// atmosphere and of the Mach range, whose formulas the leg continues past them).
+    /// `None` when there is none, and for every function that does not watch excursions.
+    fn excursion(&self, _a: StepEnd<'_>, _b: StepEnd<'_>) -> Option<f64> {
         None
+    }
+    /// Whether [`Self::excursion`] is ever `Some`: the leg then needs the derivative at its
+    /// start.
+    fn watches_excursions(&self) -> bool {
+        false
     }
     /// `Some(d)` when the event needs only an exact state past its crossing with the root
     /// at most `d` seconds before it, not a bracket of 1e-10 s (a leg's switch from one
@@ -162,8 +168,8 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
         for (event, last) in self.events.iter().zip(self.last.iter_mut()) {
             let now = event.value(t, y);
             fired |= crosses(*last, now, event.direction());
-            if let (Some((i, c)), Some((ta, ya, fa))) = (event.excursion_component(), start) {
-                fired |= excursion((ta, &ya, &fa), (t, y, dy), i, c).is_some();
+            if let Some((ta, ya, fa)) = start.filter(|_| event.watches_excursions()) {
+                fired |= event.excursion((ta, &ya, &fa), (t, y, dy)).is_some();
             }
             *last = now;
         }
@@ -270,7 +276,7 @@ fn start_values(
     let values = (events.iter())
         .map(|e| departing_value(*e, (t0, y0), &mut derivative))
         .collect();
-    if events.iter().any(|e| e.excursion_component().is_some()) {
+    if events.iter().any(|e| e.watches_excursions()) {
         derivative();
     }
     (values, f0, evaluations)

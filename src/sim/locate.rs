@@ -23,7 +23,7 @@
 //! the condition holds in the state handed to the next phase.
 
 use super::dynamics::{Dynamics, StateVector};
-use super::events::{crosses, departing_value, excursion};
+use super::events::{crosses, departing_value};
 use super::integrate::{EventFunction, LegFailure, SolverStats, StepPoint, integrate_leg};
 use crate::scenario::SolverSettings;
 
@@ -234,7 +234,7 @@ pub fn locate_first(
             )
         })
         .collect();
-    let watches_excursions = events.iter().any(|e| e.excursion_component().is_some());
+    let watches_excursions = events.iter().any(|e| e.watches_excursions());
     if changing.is_empty() && !watches_excursions {
         return Ok(None);
     }
@@ -339,7 +339,8 @@ fn search_in_order(
 }
 
 /// The functions among `events` that do not change sign over the step (not in `changing`)
-/// but whose interpolant crosses their threshold and comes back ([`excursion`]), with the
+/// but whose interpolant crosses their threshold and comes back
+/// ([`EventFunction::excursion`]), with the
 /// time of the excursion's peak.
 fn excursions<'e>(
     events: &'e [&dyn EventFunction],
@@ -352,10 +353,7 @@ fn excursions<'e>(
     );
     (0..events.len())
         .filter(|i| !changing.contains(i))
-        .filter_map(move |i| {
-            let (component, threshold) = events[i].excursion_component()?;
-            Some((i, excursion(a, b, component, threshold)?))
-        })
+        .filter_map(move |i| Some((i, events[i].excursion(a, b)?)))
 }
 
 /// Shrink the bracket [`a`, `b`] of one event's crossing with exact trial states, starting

@@ -20,6 +20,7 @@ use super::integrate::{EventFunction, Leg, LegFailure, SolverStats, Stop, integr
 use super::locate::{Located, locate_first};
 use super::record::{EventRecord, PhaseEnd, Sample, Trajectory};
 use super::watch::{Role, Watch};
+use crate::aero::MachPiece;
 use crate::atmosphere::Piece;
 use crate::guidance::{self, Mode, Switch, pitch_over, schedule};
 use crate::propulsion::{Segment, ThrustProgram};
@@ -219,6 +220,7 @@ impl<'a> Runner<'a> {
         Dynamics {
             environment: self.environment,
             air: Piece::whole(self.environment.atmosphere),
+            mach_piece: MachPiece::WHOLE,
             mode,
             segment: self.engine.segment_at(t),
             scaling: self.scaling,
@@ -227,17 +229,32 @@ impl<'a> Runner<'a> {
     }
 
     /// The right-hand side of a leg that starts at (`t`, `y`) in `mode`: in the piece of the
-    /// atmosphere's profile the flight is in there, or departs into from a breakpoint.
+    /// atmosphere's profile the flight is in there, or departs into from a breakpoint, and in
+    /// the piece of the vehicle's Mach range that holds its Mach number there.
     fn leg_dynamics(&self, mode: Mode, (t, y): (f64, &StateVector)) -> Dynamics<'a> {
         let s = self.scaling.to_state(y);
         let climbing = s.velocity_m_s * s.flight_path_angle_rad.sin() > 0.0;
+        let aero = self.environment.aerodynamics;
+        let air = Piece::at(
+            self.environment.atmosphere,
+            s.altitude_m,
+            climbing,
+            aero.reads_temperature(),
+        );
+        let mach_of = |y: &StateVector| {
+            let s = self.scaling.to_state(y);
+            s.velocity_m_s.abs() / air.ambient(s.altitude_m).speed_of_sound_m_s
+        };
+        let mach = mach_of(y);
+        // On a join: whether the Mach number rises, a microsecond along the derivative.
+        let rising = || {
+            let mut f = StateVector::zeros();
+            self.dynamics(mode, t).vector_derivative(t, y, &mut f);
+            mach_of(&(y + f * 1e-6)) > mach
+        };
         Dynamics {
-            air: Piece::at(
-                self.environment.atmosphere,
-                s.altitude_m,
-                climbing,
-                self.environment.aerodynamics.reads_temperature(),
-            ),
+            air,
+            mach_piece: MachPiece::at(aero.mach_joins(), mach, rising),
             ..self.dynamics(mode, t)
         }
     }

@@ -2,6 +2,7 @@
 //! what its crossing means.
 
 use super::dynamics::{Dynamics, LENGTH_SCALE_M, StateVector};
+use super::events::{StepEnd, excursion, scalar_excursion};
 use super::integrate::EventFunction;
 use crate::guidance::{Switch, SwitchValue};
 use crate::scenario::{Direction, EndCondition, Phase, Watched, event_names};
@@ -37,6 +38,10 @@ pub struct Watch<'a> {
     probe: Probe,
     direction: Direction,
     pub role: Role,
+    /// The leg evaluates its formulas continued past this threshold (an end of its piece of
+    /// the atmosphere or of the Mach range): a crossing and return inside one step must not
+    /// go unseen ([`EventFunction::excursion`]).
+    continued: bool,
 }
 
 impl EventFunction for Watch<'_> {
@@ -65,26 +70,47 @@ impl EventFunction for Watch<'_> {
     fn direction(&self) -> Direction {
         self.direction
     }
-    /// A bound of the leg's piece of the atmosphere is watched for excursions too: past it
-    /// the leg evaluates its piece's continued formulas, so a step that crosses it and comes
-    /// back must not go unseen.
-    fn excursion_component(&self) -> Option<(usize, f64)> {
-        match (self.role, self.probe) {
-            (
-                Role::Breakpoint,
-                Probe::Quantity {
-                    watched: Watched::Altitude,
-                    value,
-                },
-            ) => Some((ALTITUDE_COMPONENT, value / LENGTH_SCALE_M)),
-            _ => None,
+    /// An end of the leg's piece of the atmosphere is watched for excursions on the step's
+    /// interpolant of the altitude; an end of its piece of the Mach range, on the cubic
+    /// Hermite interpolant of the Mach number from its values and rates at the step's ends
+    /// (the rate by a difference along the step's derivative there, 1e-3 of the step on).
+    fn excursion(&self, a: StepEnd<'_>, b: StepEnd<'_>) -> Option<f64> {
+        let Probe::Quantity { watched, value } = self.probe else {
+            return None;
+        };
+        if !self.continued {
+            return None;
         }
+        if watched == Watched::Altitude {
+            return excursion(a, b, ALTITUDE_COMPONENT, value / LENGTH_SCALE_M);
+        }
+        let e = RATE_STEP * (b.0 - a.0);
+        let rate = |(t, y, f): StepEnd<'_>| {
+            let g = self.value(t, y);
+            (g, (self.value(t + e, &(y + f * e)) - g) / e)
+        };
+        scalar_excursion((a.0, b.0), rate(a), rate(b))
+    }
+    fn watches_excursions(&self) -> bool {
+        self.continued
     }
     /// A bound of the leg's piece of the atmosphere, or any other breakpoint, is a change of
     /// formulas, not an event anyone reads: a state up to [`BREAKPOINT_SETTLE_S`] past it
-    /// will do.
+    /// will do, and up to [`MACH_JOIN_SETTLE_S`] past an end of the leg's piece of the Mach
+    /// range.
     fn settle_within_s(&self) -> Option<f64> {
-        (self.role == Role::Breakpoint).then_some(BREAKPOINT_SETTLE_S)
+        match (self.role, self.continued, self.probe) {
+            (
+                Role::Breakpoint,
+                true,
+                Probe::Quantity {
+                    watched: Watched::Mach,
+                    ..
+                },
+            ) => Some(MACH_JOIN_SETTLE_S),
+            (Role::Breakpoint, ..) => Some(BREAKPOINT_SETTLE_S),
+            _ => None,
+        }
     }
 }
 
@@ -94,15 +120,28 @@ impl EventFunction for Watch<'_> {
 /// scale. Other events are located to 1e-10 s.
 pub const BREAKPOINT_SETTLE_S: f64 = 1e-6;
 
+/// How far past a join of the aerodynamics' Mach range the next leg may start, s. Over that
+/// time the leg flies its piece's formulas continued, which part from the next piece's as
+/// (jump in d^2 C/dM^2) dM^2 / 2 at a C1 join: with the build-up's largest jump (23, at
+/// M 1.2), dM/dt = 0.05 /s and C_D about 0.2, the drag is off by 1.4e-9 of itself at the
+/// window's end, and the velocity by about 1e-12 m/s after it. A wide window lets the first
+/// trial state, aimed half a window past the crossing on the step's interpolant, land past
+/// it.
+pub const MACH_JOIN_SETTLE_S: f64 = 1e-4;
+
+/// The difference step of a watched value's rate for [`Watch::excursion`], as a fraction of
+/// the step.
+const RATE_STEP: f64 = 1e-3;
+
 /// The altitude's index in the scaled state vector ([`StateVector`]).
 const ALTITUDE_COMPONENT: usize = 1;
 
 /// Everything a leg of `phase` watches under `dynamics`: the phase's crossing conditions,
 /// the ground (unless the phase ends on `impact` itself), a loop (theta past 90 deg, in a
 /// phase that is not vertical), the guidance mode's `switches`, the Mach numbers at which
-/// the phase's schedule has a kink and the bounds of the leg's piece of the atmosphere's
-/// profile (the breakpoints it can cross first), in that order (the first of simultaneous crossings
-/// wins).
+/// the phase's schedule has a kink, the ends of the leg's piece of the vehicle's Mach range
+/// and the bounds of its piece of the atmosphere's profile (the breakpoints it can cross
+/// first), in that order (the first of simultaneous crossings wins).
 pub fn watch_list<'a>(
     phase: &Phase,
     switches: &[Switch],
@@ -113,6 +152,7 @@ pub fn watch_list<'a>(
         probe: Probe::Quantity { watched, value },
         direction,
         role,
+        continued: false,
     };
     let mut list: Vec<Watch<'a>> = phase
         .ends
@@ -148,6 +188,7 @@ pub fn watch_list<'a>(
         probe: Probe::Guidance(s.value),
         direction: s.direction,
         role: Role::Switch(*s),
+        continued: false,
     }));
     let mach_kinks = dynamics.schedule.map_or(&[][..], |p| {
         crate::guidance::schedule::mach_nodes(p.schedule)
@@ -157,13 +198,11 @@ pub fn watch_list<'a>(
             .iter()
             .map(|&mach| quantity(Watched::Mach, mach, Direction::Either, Role::Breakpoint)),
     );
-    list.extend(dynamics.air.bounds().map(|altitude| {
-        quantity(
-            Watched::Altitude,
-            altitude,
-            Direction::Either,
-            Role::Breakpoint,
-        )
-    }));
+    let continued = |watched, value| Watch {
+        continued: true,
+        ..quantity(watched, value, Direction::Either, Role::Breakpoint)
+    };
+    list.extend((dynamics.mach_piece.ends()).map(|mach| continued(Watched::Mach, mach)));
+    list.extend((dynamics.air.bounds()).map(|altitude| continued(Watched::Altitude, altitude)));
     list
 }

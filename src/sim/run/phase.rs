@@ -9,9 +9,10 @@
 use super::{
     LegStop, PITCH_OVER_DONE_RAD, PhaseLog, PitchingOver, Runner, SimError, enter, next_timed_stop,
 };
-use crate::guidance::{self, Mode, ToMode, pitch_over};
+use crate::guidance::{self, Mode, Switch, ToMode, pitch_over};
 use crate::scenario::{MAX_STORED_STEPS, Phase};
 use crate::sim::dynamics::{Dynamics, PhaseSchedule, State, StateVector};
+use crate::sim::events::crosses;
 use crate::sim::integrate::Leg;
 use crate::sim::record::{PhaseEnd, PhaseRecord, Sample};
 use crate::sim::watch::{Role, watch_list};
@@ -114,6 +115,10 @@ impl Runner<'_> {
             (LegStop::Reached, Some(sample)) => {
                 self.timed_end(k, timed, &dynamics, (sample, &flight.y))
             }
+            (LegStop::Located(_, Role::Breakpoint), Some(_)) => {
+                self.switch_at_breakpoint(k, (&dynamics, &switches), flight)?;
+                Ok(None)
+            }
             (LegStop::Located(_, role), Some(sample)) => self.on_located(k, role, sample, flight),
             _ => Ok(None),
         }
@@ -181,16 +186,11 @@ impl Runner<'_> {
         sample: Sample,
         flight: &mut PhaseFlight,
     ) -> Result<Option<PhaseEnd>, Box<SimError>> {
-        let (t, y) = (flight.t, flight.y);
         let end = match role {
+            // Handled by [`Self::switch_at_breakpoint`].
             Role::Breakpoint => None,
             Role::Switch(switch) => {
-                if switch.to == ToMode::PhaseLaw {
-                    flight.pitching = None;
-                }
-                flight.mode = self.switch_mode(k, &switch, (t, &y), &mut flight.log)?;
-                let sample = Sample::observe(t, k, &y, &self.dynamics(flight.mode, t));
-                self.push_phase_event(k, switch.event, sample);
+                self.take_switch(k, &switch, flight)?;
                 None
             }
             Role::Notice(event) => {
@@ -204,6 +204,53 @@ impl Runner<'_> {
             self.push_end_event(k, end, sample);
         }
         Ok(end)
+    }
+
+    /// Enter the mode `switch` leads to where `flight` is, and record the switch.
+    fn take_switch(
+        &mut self,
+        k: usize,
+        switch: &Switch,
+        flight: &mut PhaseFlight,
+    ) -> Result<(), Box<SimError>> {
+        let (t, y) = (flight.t, flight.y);
+        if switch.to == ToMode::PhaseLaw {
+            flight.pitching = None;
+        }
+        flight.mode = self.switch_mode(k, switch, (t, &y), &mut flight.log)?;
+        let sample = Sample::observe(t, k, &y, &self.dynamics(flight.mode, t));
+        self.push_phase_event(k, switch.event, sample);
+        Ok(())
+    }
+
+    /// At a located breakpoint the next leg evaluates other formulas (its piece of the
+    /// atmosphere or of the Mach range). A guidance switch whose value jumps across its
+    /// threshold there is taken there, as the model would take it within a step of the
+    /// join: the maximum-L/D law's incidence becomes unreachable where the transonic
+    /// bridge's induced drag ends at M 0.8, and the wing must go to alpha_max. `before` is
+    /// the ending leg's right-hand side and the switches it watched.
+    fn switch_at_breakpoint(
+        &mut self,
+        k: usize,
+        (before, switches): (&Dynamics<'_>, &[Switch]),
+        flight: &mut PhaseFlight,
+    ) -> Result<(), Box<SimError>> {
+        let after = self.leg_dynamics(flight.mode, (flight.t, &flight.y));
+        let s = self.scaling.to_state(&flight.y);
+        let aero = self.environment.aerodynamics;
+        let value =
+            |d: &Dynamics<'_>, switch: &Switch| switch.value.value(&d.flight(flight.t, &s).0, aero);
+        let jumped = switches.iter().find(|switch| {
+            crosses(
+                value(before, switch),
+                value(&after, switch),
+                switch.direction,
+            )
+        });
+        match jumped {
+            Some(switch) => self.take_switch(k, switch, flight),
+            None => Ok(()),
+        }
     }
 
     /// Phase `k`'s record (and a warning for a pitch-over it did not finish).

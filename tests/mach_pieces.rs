@@ -1,0 +1,120 @@
+//! Legs flown in one piece of the build-up's Mach range (`aero::MachPiece`): inside its
+//! piece a leg's coefficients are the model's, the steps at the joins are not rejected,
+//! results converge with the tolerance, and a guidance switch that the joins make jump is
+//! still taken.
+
+#[allow(dead_code)] // each test binary uses some of the shared helpers
+mod common;
+
+use common::{bundled, fly};
+use wingrange::aero::{AeroModel, FlightCondition, MachPiece};
+use wingrange::sim::Trajectory;
+
+fn steps(t: &Trajectory) -> (u64, u64) {
+    t.phases.iter().fold((0, 0), |(a, r), p| {
+        (a + p.stats.accepted_steps, r + p.stats.rejected_steps)
+    })
+}
+
+/// Inside its piece, a leg evaluates the build-up bit for bit (configuration A, exact and
+/// tabulated, every piece, incidences 0-10 deg); past its ends, the continuation stays
+/// close to the model: within 3 % of C_D at 0.02 in Mach past a join (2.1 % measured, at
+/// M 0.8, where the bridge's cubic and the subsonic formulas part; below 0.03 % at the knots
+/// of Love's spline).
+#[test]
+fn a_piece_evaluates_the_model_inside_and_continues_it_outside() {
+    let vehicle = bundled("scenarios/thesis/vertical-a-case-iii.yaml").vehicle;
+    let aero = &vehicle.aerodynamics;
+    let joins = aero.mach_joins().to_vec();
+    assert!(joins.len() >= 4, "{joins:?}");
+    let mut tabulated = aero.clone();
+    if let AeroModel::BuildUp(b) = &mut tabulated.model {
+        b.evaluation = wingrange::aero::Evaluation::Tabulated;
+    }
+    for model in [aero, &tabulated] {
+        for k in 0..=600 {
+            let mach = 0.3 + k as f64 * 0.01;
+            let piece = MachPiece::at(&joins, mach, || true);
+            for alpha_deg in [0.0, 4.0, 10.0] {
+                let c = FlightCondition::sea_level(mach, f64::to_radians(alpha_deg));
+                assert_eq!(
+                    model.coefficients(&c.in_piece(piece)),
+                    model.coefficients(&c),
+                    "M {mach}, {alpha_deg} deg"
+                );
+            }
+        }
+        for &join in &joins {
+            for (side, past) in [(-1.0, 0.02), (1.0, -0.02)] {
+                let piece = MachPiece::at(&joins, join + side * 1e-6, || true);
+                let c = FlightCondition::sea_level(join + past, 0.0);
+                let (continued, model_cd) = (
+                    model.coefficients(&c.in_piece(piece)).0,
+                    model.coefficients(&c).0,
+                );
+                assert!(
+                    (continued - model_cd).abs() < 0.03 * model_cd,
+                    "join {join}, {past:+}: {continued} vs {model_cd}"
+                );
+            }
+        }
+    }
+}
+
+/// Vertical A, Case III to impact rejects at most one step in ten accepted (stepping
+/// across the joins, it rejected 43 for 166).
+#[test]
+fn a_flight_across_the_joins_rejects_few_steps() {
+    let t = fly(&bundled("scenarios/thesis/vertical-a-case-iii.yaml"));
+    let (accepted, rejected) = steps(&t);
+    assert!(accepted > 50, "{accepted}");
+    assert!(
+        10 * rejected <= accepted,
+        "{rejected} rejected for {accepted}"
+    );
+}
+
+/// Vertical A, Case III's impact time at rtol = atol = 1e-10 and 1e-11 lies within 1e-7 s of
+/// its value at 1e-12 (4e-9 s measured; with the steps crossing the joins it was 1.2e-6 s
+/// away, and no tighter tolerance brought it closer).
+#[test]
+fn the_impact_time_converges_with_the_tolerance() {
+    let impact = |tol: f64| {
+        let mut sc = bundled("scenarios/thesis/vertical-a-case-iii.yaml");
+        (sc.solver.rtol, sc.solver.atol) = (tol, tol);
+        common::event(&fly(&sc), "impact").time_s
+    };
+    let reference = impact(1e-12);
+    for tol in [1e-10, 1e-11] {
+        let t = impact(tol);
+        assert!((t - reference).abs() < 1e-7, "{tol}: {t} vs {reference}");
+    }
+}
+
+/// The maximum-L/D glide of Fig. 24 with a finite pitch-over decelerates through M 0.8, where
+/// the bridge's induced drag ends and maximum L/D is no longer reached below alpha_max: the
+/// wing goes to alpha_max there, at the breakpoint, and never beyond it (locked to the piece
+/// above M 0.8 without that switch, the glide kept the maximum-L/D mode and flew at 90 deg).
+#[test]
+fn the_glide_goes_to_alpha_max_at_the_bridge_end() {
+    let t = fly(&bundled("scenarios/whatif/fig24-finite-pitch-over.yaml"));
+    let glide = t
+        .phases
+        .iter()
+        .position(|p| p.name == "glide")
+        .expect("a glide phase");
+    let alpha_max = 14.0_f64.to_radians() + 1e-12;
+    let subsonic: Vec<_> = (t.samples.iter())
+        .filter(|s| s.phase == glide && s.forces.mach < 0.8 && s.forces.dynamic_pressure_pa > 0.0)
+        .collect();
+    assert!(!subsonic.is_empty());
+    for s in subsonic {
+        assert!(
+            s.forces.wing_incidence_rad.abs() <= alpha_max,
+            "t = {} s, M {}: {} deg",
+            s.time_s,
+            s.forces.mach,
+            s.forces.wing_incidence_rad.to_degrees()
+        );
+    }
+}
