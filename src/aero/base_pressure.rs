@@ -271,13 +271,14 @@ impl BaseCorrelation {
             Self::Love1957 => {
                 "E. S. Love, NACA TN 3819 (1957), bodies of revolution, turbulent boundary layer, \
                  as plotted in L. H. Jorgensen, NASA TN D-6996 (1973) Fig. 8 (third-party \
-                 digitisation), M 1-8; P_b/P_inf held above M 8; subsonic: Fleeman (2001) via \
-                 Niskanen (2009) eq. 3.94; linear bridge M 1-1.25"
+                 digitisation), M 1-8, a cubic spline through the points; P_b/P_inf held above \
+                 M 8; subsonic: Fleeman (2001) via Niskanen (2009) eq. 3.94; cubic Hermite join \
+                 M 1-1.25"
             }
             Self::McCoy1981 => {
                 "R. L. McCoy, MC DRAG, BRL ARBRL-TR-02293 (1981), base pressure of a flat base \
                  behind a long cylinder, M > 1.25; subsonic: Fleeman (2001) via Niskanen (2009) \
-                 eq. 3.94; linear bridge M 1-1.25"
+                 eq. 3.94; cubic Hermite join M 1-1.25"
             }
             Self::Fleeman2001 => {
                 "E. L. Fleeman, Tactical Missile Design (AIAA 2001) p. 23, via S. Niskanen, \

@@ -432,8 +432,8 @@ impl BuildUp {
             ("build-up", "thesis Sections IV-V, on d^2; subsonic assumptions below M 0.8, cubic Hermite bridge M 0.8-1.2".into()),
             ("skin friction", friction),
             ("nose wave drag", match self.nose {
-                NoseWave::TaylorMaccoll => "exact conical flow, Taylor & Maccoll (Proc. R. Soc. A 139, 1933); checked against Sims, NASA SP-3004 (1964)".into(),
-                NoseWave::SlenderCone => "linear slender-cone theory, C_p = delta^2 (2 ln(2/(beta delta)) - 1)".into(),
+                NoseWave::TaylorMaccoll => "exact conical flow, Taylor & Maccoll (Proc. R. Soc. A 139, 1933); checked against Sims, NASA SP-3004 (1964); sampled every 0.01 in Mach on a cubic spline".into(),
+                NoseWave::SlenderCone => "linear slender-cone theory, C_p = delta^2 (2 ln(2/(beta delta)) - 1); sampled every 0.01 in Mach on a cubic spline".into(),
             }),
             ("base pressure", self.base.source().to_string()),
             ("wing and tail wave drag", "(16/3)(t/c)^2 / sqrt(M^2-1), thin circular-arc airfoil (thesis Ref. 12)".into()),
