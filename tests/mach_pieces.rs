@@ -75,7 +75,7 @@ fn a_flight_across_the_joins_rejects_few_steps() {
 }
 
 /// Vertical A, Case III's impact time at rtol = atol = 1e-10 and 1e-11 lies within 1e-7 s of
-/// its value at 1e-12 (4e-9 s measured; with the steps crossing the joins it was 1.2e-6 s
+/// its value at 1e-12 (4e-10 s measured; with the steps crossing the joins it was 1.2e-6 s
 /// away, and no tighter tolerance brought it closer).
 #[test]
 fn the_impact_time_converges_with_the_tolerance() {

@@ -108,6 +108,12 @@ impl Piece {
     }
 
     /// The piece's finite bounds, m: the breakpoints a leg in it watches.
+    /// Whether the piece evaluates the model as it is, kinks included (vacuum, and U.S.
+    /// 1976 above 86 km: air too thin for its roughness to cost steps).
+    pub fn is_model_as_is(&self) -> bool {
+        self.formulas == Formulas::Model
+    }
+
     pub fn bounds(&self) -> impl Iterator<Item = f64> + use<> {
         [self.lower_m, self.upper_m]
             .into_iter()

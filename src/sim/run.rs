@@ -252,9 +252,15 @@ impl<'a> Runner<'a> {
             self.dynamics(mode, t).vector_derivative(t, y, &mut f);
             mach_of(&(y + f * 1e-6)) > mach
         };
+        // Where the atmosphere is evaluated as it is (above 86 km), so are the aerodynamics.
+        let mach_piece = if air.is_model_as_is() {
+            MachPiece::WHOLE
+        } else {
+            MachPiece::at(aero.mach_joins(), mach, rising)
+        };
         Dynamics {
             air,
-            mach_piece: MachPiece::at(aero.mach_joins(), mach, rising),
+            mach_piece,
             ..self.dynamics(mode, t)
         }
     }
