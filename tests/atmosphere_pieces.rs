@@ -6,7 +6,6 @@
 mod common;
 
 use common::{fly, scenario};
-use wingrange::sim::Trajectory;
 
 /// Configuration A's masses with a constant C_D of 0.15 and Case I's thrust: nothing in the
 /// right-hand side has a kink but the atmosphere's profile.
@@ -32,23 +31,11 @@ const TO_IMPACT: &str = "  - { name: powered, guidance: vertical, until: [ burno
   - { name: fall, guidance: vertical, until: [ impact ] }
 ";
 
-fn steps(t: &Trajectory) -> (u64, u64) {
-    t.phases.iter().fold((0, 0), |(a, r), p| {
-        (a + p.stats.accepted_steps, r + p.stats.rejected_steps)
-    })
-}
-
 /// Up to 244 km and back through every layer base: at most one rejected step in ten
 /// accepted (stepping across the kinks rejected 76 for 184 accepted).
 #[test]
 fn a_flight_through_the_layers_rejects_few_steps() {
-    let t = fly(&scenario(&constant_drag_vertical("{}", TO_IMPACT)));
-    let (accepted, rejected) = steps(&t);
-    assert!(accepted > 50, "{accepted}");
-    assert!(
-        10 * rejected <= accepted,
-        "{rejected} rejected for {accepted}"
-    );
+    common::assert_few_rejected_steps(&fly(&scenario(&constant_drag_vertical("{}", TO_IMPACT))));
 }
 
 /// The apogee at rtol = atol = 1e-10, 1e-11 and 1e-12 agrees within 10 micrometres (5.5

@@ -8,13 +8,6 @@ mod common;
 
 use common::{bundled, fly};
 use wingrange::aero::{AeroModel, FlightCondition, MachPiece};
-use wingrange::sim::Trajectory;
-
-fn steps(t: &Trajectory) -> (u64, u64) {
-    t.phases.iter().fold((0, 0), |(a, r), p| {
-        (a + p.stats.accepted_steps, r + p.stats.rejected_steps)
-    })
-}
 
 /// Inside its piece, a leg evaluates the build-up bit for bit (configuration A, exact and
 /// tabulated, every piece, incidences 0-10 deg); past its ends, the continuation stays
@@ -65,13 +58,7 @@ fn a_piece_evaluates_the_model_inside_and_continues_it_outside() {
 /// across the joins, it rejected 43 for 166).
 #[test]
 fn a_flight_across_the_joins_rejects_few_steps() {
-    let t = fly(&bundled("scenarios/thesis/vertical-a-case-iii.yaml"));
-    let (accepted, rejected) = steps(&t);
-    assert!(accepted > 50, "{accepted}");
-    assert!(
-        10 * rejected <= accepted,
-        "{rejected} rejected for {accepted}"
-    );
+    common::assert_few_rejected_steps(&fly(&bundled("scenarios/thesis/vertical-a-case-iii.yaml")));
 }
 
 /// Vertical A, Case III's impact time at rtol = atol = 1e-10 and 1e-11 lies within 1e-7 s of

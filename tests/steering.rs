@@ -1,6 +1,7 @@
 //! Scheduled steering and the finite pitch-over: `pitch_program`, `incidence_schedule` and a
 //! phase's `pitch_over`, against closed forms and their own definitions.
 
+#[allow(dead_code)] // each test binary uses some of the shared helpers
 mod common;
 
 use common::{bundled, event, fly, scenario};

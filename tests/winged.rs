@@ -1,6 +1,7 @@
 //! Winged flight (thesis Section II, Fig. 2): the guidance laws, their located mode changes,
 //! and the round-Earth terms they rest on.
 
+#[allow(dead_code)] // each test binary uses some of the shared helpers
 mod common;
 
 use common::{bundled, event, fly, scenario};

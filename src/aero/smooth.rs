@@ -68,18 +68,11 @@ pub fn hermite(x: f64, (x0, y0, d0): (f64, f64, f64), (x1, y1, d1): (f64, f64, f
 /// Fritsch & Carlson, "Monotone piecewise cubic interpolation", SIAM J. Numer. Anal. 17 (1980).
 /// C1, and monotone wherever the data are (no overshoot between points).
 pub fn monotone_cubic(points: &[(f64, f64)], x: f64) -> f64 {
+    let k = match cell_or_held(points, x) {
+        Ok(k) => k,
+        Err(held) => return held,
+    };
     let n = points.len();
-    match n {
-        0 => return f64::NAN,
-        1 => return points[0].1,
-        _ => {}
-    }
-    if x <= points[0].0 {
-        return points[0].1;
-    }
-    if x >= points[n - 1].0 {
-        return points[n - 1].1;
-    }
     let secant = |k: usize| (points[k + 1].1 - points[k].1) / (points[k + 1].0 - points[k].0);
     let slope = |k: usize| -> f64 {
         if k == 0 {
@@ -99,7 +92,6 @@ pub fn monotone_cubic(points: &[(f64, f64)], x: f64) -> f64 {
             (w0 + w1) / (w0 / a + w1 / b)
         }
     };
-    let k = points.partition_point(|p| p.0 <= x) - 1;
     let (p0, p1) = (points[k], points[k + 1]);
     hermite(x, (p0.0, p0.1, slope(k)), (p1.0, p1.1, slope(k + 1)))
 }
@@ -160,20 +152,28 @@ pub fn spline_curvatures(points: &[(f64, f64)]) -> Vec<f64> {
 /// `x`, held at the end values outside: on [x_i, x_i+1] with a = (x_i+1 - x)/h_i and
 /// b = 1 - a, S = a y_i + b y_i+1 + ((a^3 - a) c_i + (b^3 - b) c_i+1) h_i^2 / 6.
 pub fn spline(points: &[(f64, f64)], c: &[f64], x: f64) -> f64 {
+    match cell_or_held(points, x) {
+        Ok(i) => spline_cell(points, c, i, x),
+        Err(held) => held,
+    }
+}
+
+/// The cell of `points` (increasing x) that holds `x`, or the value an interpolant held at
+/// its ends takes there (the end value outside, NaN without points).
+fn cell_or_held(points: &[(f64, f64)], x: f64) -> Result<usize, f64> {
     let n = points.len();
     match n {
-        0 => return f64::NAN,
-        1 => return points[0].1,
+        0 => return Err(f64::NAN),
+        1 => return Err(points[0].1),
         _ => {}
     }
     if x <= points[0].0 {
-        return points[0].1;
+        return Err(points[0].1);
     }
     if x >= points[n - 1].0 {
-        return points[n - 1].1;
+        return Err(points[n - 1].1);
     }
-    let i = (points.partition_point(|p| p.0 <= x) - 1).min(n - 2);
-    spline_cell(points, c, i, x)
+    Ok((points.partition_point(|p| p.0 <= x) - 1).min(n - 2))
 }
 
 /// [`spline`] on cell `i`, at any `x` (extrapolated as the cell's cubic outside it).

@@ -34,3 +34,16 @@ pub fn event<'a>(t: &'a Trajectory, name: &'a str) -> &'a Sample {
         None => panic!("no event {name}"),
     }
 }
+
+/// Panics unless the flight took more than 50 accepted steps and rejected at most one step in
+/// ten accepted (over all its phases).
+pub fn assert_few_rejected_steps(t: &Trajectory) {
+    let (accepted, rejected) = t.phases.iter().fold((0, 0), |(a, r), p| {
+        (a + p.stats.accepted_steps, r + p.stats.rejected_steps)
+    });
+    assert!(accepted > 50, "{accepted}");
+    assert!(
+        10 * rejected <= accepted,
+        "{rejected} rejected for {accepted}"
+    );
+}
