@@ -31,7 +31,8 @@ fn err<E: std::fmt::Display>(e: E) -> String {
     e.to_string()
 }
 
-/// Render `chart` as PNG bytes (RGB, 8 bit).
+/// Render `chart` as PNG bytes (RGB, 8 bit), deflated at zlib level 1 with every row
+/// filtered `Up` (see [`encode_png`]).
 pub fn png(chart: &Chart) -> Result<Vec<u8>, String> {
     let mut pixels = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
     {
@@ -39,12 +40,24 @@ pub fn png(chart: &Chart) -> Result<Vec<u8>, String> {
         draw(&root, chart)?;
         root.present().map_err(err)?;
     }
+    encode_png(&pixels)
+}
+
+/// `pixels` (RGB, 8 bit, `WIDTH` x `HEIGHT`) as PNG bytes. The pixels are lossless whatever
+/// the setting; the setting trades size for time. The png crate's default (zlib level 6,
+/// adaptive row filters) spent about 80 % of a scenario report's time deflating (8.5 ms a
+/// plot); level 1 with the `Up` filter (each row minus the row above: a plot's rows are
+/// mostly alike) is 3.5-5x faster for files about 40 % larger (docs/performance.md,
+/// "Plots: where a scenario report's time goes"). Same pixels, same settings, same bytes.
+fn encode_png(pixels: &[u8]) -> Result<Vec<u8>, String> {
     let mut out = Vec::new();
     let mut encoder = png::Encoder::new(&mut out, WIDTH, HEIGHT);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_deflate_compression(png::DeflateCompression::Level(1));
+    encoder.set_filter(png::Filter::Up);
     let mut writer = encoder.write_header().map_err(err)?;
-    writer.write_image_data(&pixels).map_err(err)?;
+    writer.write_image_data(pixels).map_err(err)?;
     writer.finish().map_err(err)?;
     Ok(out)
 }
