@@ -110,7 +110,7 @@ fn scenario_report_compute(bencher: divan::Bencher) {
         let caption = figures::scenario::caption(&sc);
         let plots: usize = figures::scenario::charts(&sc.name, &caption, &traj)
             .iter()
-            .map(|c| figures::rendered(c).map_or(0, |r| r[0].1.len() + r[1].1.len()))
+            .map(|c| figures::rendered(c).map_or(0, |r| r.iter().map(|f| f.1.len()).sum()))
             .sum();
         json.len() + csv.len() + plots
     });
@@ -127,8 +127,14 @@ fn ten_scenario_reports_written(bencher: divan::Bencher, batched: bool) {
         let batch = batched.then(wingrange::report::defer_durability);
         for i in 0..10 {
             let dir = root.join(format!("a-{i}"));
-            wingrange::report::write_scenario_report(&dir, &sc, Ok(&traj), &[])
-                .unwrap_or_else(|e| panic!("{e}"));
+            wingrange::report::write_scenario_report(
+                &dir,
+                &sc,
+                Ok(&traj),
+                &[],
+                wingrange::report::PlotFiles::Both,
+            )
+            .unwrap_or_else(|e| panic!("{e}"));
         }
         if let Some(batch) = batch {
             batch.finish().unwrap_or_else(|e| panic!("{e}"));

@@ -60,6 +60,11 @@ enum Command {
         /// checks and records.
         #[arg(long)]
         events: bool,
+        /// Plot files in each scenario's report folder: `none` for batch work (the plots
+        /// cost far more than the trajectory). `summary.json`, `trajectory.csv` and the
+        /// verdicts are the same for every choice.
+        #[arg(long, value_enum, default_value_t = report::PlotFiles::Both)]
+        plots: report::PlotFiles,
     },
     /// Combine a study's shards (`run --shard K/N`) into the `study.csv` and `summary.json`
     /// a single run writes.
@@ -217,6 +222,8 @@ struct RunSettings {
     jobs: usize,
     /// Print each run's events table.
     events: bool,
+    /// Plot files in each scenario's report folder.
+    plots: report::PlotFiles,
 }
 
 fn run(
@@ -265,8 +272,10 @@ fn run(
     let mut tally = Tally::default();
     let mut run_failed = false;
     let outcomes = suite::run_files(scenarios, &files, settings.jobs);
-    for outcome in &outcomes {
-        run_failed |= report_outcome(outcome, reports, settings.events, &mut out, &mut tally);
+    let written = write_reports(&outcomes, reports, settings);
+    for (outcome, written) in outcomes.iter().zip(written) {
+        let events = settings.events;
+        run_failed |= report_outcome(outcome, written, reports, events, &mut out, &mut tally);
     }
     tally.unwritten += finish_reports(after, reports, &outcomes, &tally, durable);
     out.line(&tally.closing_line());
@@ -348,11 +357,34 @@ fn load_judgeable(
     }
 }
 
-/// Print one scenario's warnings or run error, write its report folder, print its check and
-/// record lines (and its events table with `events`), counting the verdicts in `tally`.
-/// Returns whether its run failed.
+/// Write every scenario's report folder into `reports`, on up to `settings.jobs` threads
+/// (each folder's bytes do not depend on the others, nor on the order they are written in):
+/// what writing each returned, in the outcomes' order; `None` for a reference-only outcome,
+/// which has no folder.
+fn write_reports(
+    outcomes: &[suite::Outcome],
+    reports: &Path,
+    settings: RunSettings,
+) -> Vec<Option<std::io::Result<()>>> {
+    let write = |outcome: &suite::Outcome| {
+        let sc = &outcome.scenario;
+        let run = outcome.run.as_ref().map_err(|e| &**e);
+        let dir = reports.join(&sc.name);
+        (!outcome.reference)
+            .then(|| report::write_scenario_report(&dir, sc, run, &outcome.checks, settings.plots))
+    };
+    suite::on_threads(outcomes, settings.jobs, write)
+        .into_iter()
+        .map(|w| w.unwrap_or_else(|| Some(Err(std::io::Error::other("the writer panicked")))))
+        .collect()
+}
+
+/// Print one scenario's warnings or run error, the error of writing its report folder
+/// (`written`), its check and record lines (and its events table with `events`), counting
+/// the verdicts in `tally`. Returns whether its run failed.
 fn report_outcome(
     outcome: &suite::Outcome,
+    written: Option<std::io::Result<()>>,
     reports: &Path,
     events: bool,
     out: &mut Printer<impl std::io::Write>,
@@ -375,9 +407,8 @@ fn report_outcome(
             .for_each(|w| say!("warning: {name}: {}", text::message(w))),
         Err(e) => say!("error: {}", text::message(&e.to_string())),
     }
-    let dir = reports.join(&sc.name);
-    let run = outcome.run.as_ref().map_err(|e| &**e);
-    if let Err(e) = report::write_scenario_report(&dir, sc, run, &outcome.checks) {
+    if let Some(Err(e)) = written {
+        let dir = reports.join(&sc.name);
         say!(
             "error: {name}: cannot write the report folder {}: {}",
             dir.display(),
@@ -821,6 +852,7 @@ fn main() -> ExitCode {
             RunSettings {
                 jobs: default_jobs(),
                 events: false,
+                plots: report::PlotFiles::Both,
             },
             false,
             &[],
@@ -841,6 +873,7 @@ fn main() -> ExitCode {
             RunSettings {
                 jobs: jobs.unwrap_or_else(default_jobs),
                 events: false,
+                plots: report::PlotFiles::Both,
             },
             allow_outside_tree,
             &[],
@@ -857,10 +890,12 @@ fn main() -> ExitCode {
             set,
             shard,
             events,
+            plots,
         }) => {
             let settings = RunSettings {
                 jobs: jobs.unwrap_or_else(default_jobs),
                 events,
+                plots,
             };
             run_command(&paths, &reports, settings, allow_outside_tree, &set, shard)
         }

@@ -256,17 +256,31 @@ pub type RunResult = Result<Trajectory, Box<SimError>>;
 /// Each run is single-threaded and independent of the others, so the results do not depend
 /// on `jobs`.
 pub fn simulate_all(scenarios: &[Scenario], jobs: usize) -> Vec<RunResult> {
+    on_threads(scenarios, jobs, sim::simulate)
+        .into_iter()
+        .map(|r| r.unwrap_or_else(|| Ok(Trajectory::default())))
+        .collect()
+}
+
+/// `f` of every item, on up to `jobs` threads, each taking the next item not yet taken; the
+/// results in the items' order, so they do not depend on `jobs` when `f` of one item does not
+/// depend on the others. `None` where `f` panicked.
+pub fn on_threads<T: Sync, R: Send>(
+    items: &[T],
+    jobs: usize,
+    f: impl Fn(&T) -> R + Sync,
+) -> Vec<Option<R>> {
     let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<RunResult>>> = Mutex::new(vec![None; scenarios.len()]);
+    let results: Mutex<Vec<Option<R>>> = Mutex::new((0..items.len()).map(|_| None).collect());
     std::thread::scope(|scope| {
-        for _ in 0..jobs.clamp(1, scenarios.len().max(1)) {
+        for _ in 0..jobs.clamp(1, items.len().max(1)) {
             scope.spawn(|| {
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(sc) = scenarios.get(i) else { break };
-                    let run = sim::simulate(sc);
-                    if let Ok(mut r) = results.lock() {
-                        r[i] = Some(run);
+                    let Some(item) = items.get(i) else { break };
+                    let r = f(item);
+                    if let Ok(mut all) = results.lock() {
+                        all[i] = Some(r);
                     }
                 }
             });
@@ -274,10 +288,7 @@ pub fn simulate_all(scenarios: &[Scenario], jobs: usize) -> Vec<RunResult> {
     });
     results
         .into_inner()
-        .unwrap_or_default()
-        .into_iter()
-        .map(|r| r.unwrap_or_else(|| Ok(Trajectory::default())))
-        .collect()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 /// Simulate every scenario on up to `jobs` threads and evaluate its checks.

@@ -15,6 +15,7 @@ pub use atomic::{
     DurableBatch, defer_durability, remove_stale_temporaries, replace_folder, replace_folder_with,
     write_atomic,
 };
+pub use figures::PlotFiles;
 pub use lock::{LOCK_FILE, ReportsLock, lock_reports};
 
 use crate::scenario::Scenario;
@@ -24,15 +25,16 @@ use crate::validate::CheckResult;
 use std::path::Path;
 
 /// Write the scenario's report folder `dir`, replacing whatever it held: `summary.json`, and
-/// `trajectory.csv` when the scenario flew. A run that failed gets a summary saying so, with
-/// the events recorded before the failure, and its trajectory up to the failing leg (no
-/// plots), so the folder never shows an earlier run's verdicts and there is still something
-/// to read and plot.
+/// `trajectory.csv` when the scenario flew, and its plots in the formats `plots` asks for. A
+/// run that failed gets a summary saying so, with the events recorded before the failure,
+/// and its trajectory up to the failing leg (no plots), so the folder never shows an earlier
+/// run's verdicts and there is still something to read and plot.
 pub fn write_scenario_report(
     dir: &Path,
     sc: &Scenario,
     run: Result<&Trajectory, &SimError>,
     checks: &[CheckResult],
+    plots: PlotFiles,
 ) -> std::io::Result<()> {
     let flown = match run {
         Ok(traj) => traj,
@@ -44,18 +46,10 @@ pub fn write_scenario_report(
     // An audit-only scenario flies nothing: it has a summary but no trajectory.
     let csv = (!sc.phases.is_empty() && !flown.samples.is_empty())
         .then(|| csv::trajectory_csv(sc, flown));
-    let mut plots = Vec::new();
-    if let (Ok(traj), Some(_)) = (run, &csv) {
-        let caption = figures::scenario::caption(sc);
-        for chart in figures::scenario::charts(&sc.name, &caption, traj) {
-            plots.extend(figures::rendered(&chart)?);
-        }
-        for plot in &sc.plots {
-            let chart = figures::declared::declared(&sc.name, &caption, traj, plot)
-                .map_err(std::io::Error::other)?;
-            plots.extend(figures::rendered(&chart)?);
-        }
-    }
+    let plots = match (run, &csv) {
+        (Ok(traj), Some(_)) if plots != PlotFiles::None => scenario_plots(sc, traj, plots)?,
+        _ => Vec::new(),
+    };
     let mut files: Vec<(&str, &[u8])> = vec![("summary.json", json.as_bytes())];
     if let Some(csv) = &csv {
         files.push(("trajectory.csv", csv.as_bytes()));
@@ -66,6 +60,26 @@ pub fn write_scenario_report(
             .map(|(name, bytes)| (name.as_str(), bytes.as_slice())),
     );
     replace_folder(dir, &files)
+}
+
+/// The standard plots of a flown scenario and its declared `plots:`, in the formats `files`
+/// asks for: (file name, bytes).
+fn scenario_plots(
+    sc: &Scenario,
+    traj: &Trajectory,
+    files: PlotFiles,
+) -> std::io::Result<Vec<(String, Vec<u8>)>> {
+    let caption = figures::scenario::caption(sc);
+    let mut plots = Vec::new();
+    for chart in figures::scenario::charts(&sc.name, &caption, traj) {
+        plots.extend(figures::rendered_as(&chart, files)?);
+    }
+    for plot in &sc.plots {
+        let chart = figures::declared::declared(&sc.name, &caption, traj, plot)
+            .map_err(std::io::Error::other)?;
+        plots.extend(figures::rendered_as(&chart, files)?);
+    }
+    Ok(plots)
 }
 
 /// Draw every thesis figure (models from the scenario tree at `scenarios`, runs from

@@ -26,14 +26,50 @@ pub fn write_chart(dir: &Path, chart: &Chart) -> std::io::Result<()> {
     Ok(())
 }
 
+/// Which plot files a scenario's report folder gets (`wingrange run --plots`). Only the
+/// plots: the summary, the CSV and the console lines are the same for every choice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum PlotFiles {
+    /// PNG only.
+    Png,
+    /// SVG only.
+    Svg,
+    /// PNG and SVG.
+    #[default]
+    Both,
+    /// No plots (batch work: the plots cost far more than the trajectory).
+    None,
+}
+
+impl PlotFiles {
+    /// Whether PNG files are written.
+    pub fn png(self) -> bool {
+        matches!(self, PlotFiles::Png | PlotFiles::Both)
+    }
+
+    /// Whether SVG files are written.
+    pub fn svg(self) -> bool {
+        matches!(self, PlotFiles::Svg | PlotFiles::Both)
+    }
+}
+
 /// `chart` drawn as `<slug>.png` and `<slug>.svg`: (file name, bytes).
-pub fn rendered(chart: &Chart) -> std::io::Result<[(String, Vec<u8>); 2]> {
-    let png = render::png(chart).map_err(std::io::Error::other)?;
-    let svg = render::svg(chart).map_err(std::io::Error::other)?;
-    Ok([
-        (format!("{}.png", chart.slug), png),
-        (format!("{}.svg", chart.slug), svg.into_bytes()),
-    ])
+pub fn rendered(chart: &Chart) -> std::io::Result<Vec<(String, Vec<u8>)>> {
+    rendered_as(chart, PlotFiles::Both)
+}
+
+/// `chart` drawn in the formats `files` asks for: (file name, bytes), PNG first.
+pub fn rendered_as(chart: &Chart, files: PlotFiles) -> std::io::Result<Vec<(String, Vec<u8>)>> {
+    let mut out = Vec::new();
+    if files.png() {
+        let png = render::png(chart).map_err(std::io::Error::other)?;
+        out.push((format!("{}.png", chart.slug), png));
+    }
+    if files.svg() {
+        let svg = render::svg(chart).map_err(std::io::Error::other)?;
+        out.push((format!("{}.svg", chart.slug), svg.into_bytes()));
+    }
+    Ok(out)
 }
 
 /// Conversion factors to the thesis's display units (NIST SP 811, exact).
