@@ -3,7 +3,8 @@
 
 Run by hand (not by CI), from the repository root, after `cargo build --release`:
 
-    python3 bench/peer/peer.py [--repeats 21] [--copies 20]
+    python3 bench/peer/peer.py [--repeats 21] [--copies 200] [--e2e-repeats 3] [--jobs 1,2]
+                               [--tmpfs | --scratch DIR] [--no-end-to-end]
 
 It makes its own virtual environment with pinned numpy and scipy (in bench/peer/.venv) and
 re-runs itself there. Both sides integrate one right-hand side: wingrange's scaled state
@@ -11,8 +12,12 @@ re-runs itself there. Both sides integrate one right-hand side: wingrange's scal
 norms are the same. Per case it prints both results, their relative difference (must be
 <= 1e-7), both RHS counts, both times per trajectory (median of repeats, this run) and the
 ratio. wingrange's compute time is the median of repeated simulations in one process
-(examples/trajectory_time.rs); its end-to-end time is `wingrange run --jobs 1` on a folder of
-copies of the scenario (reports and plots on tmpfs when /dev/shm exists) per copy.
+(examples/trajectory_time.rs); its end-to-end time is the wall time of `wingrange run` on a
+folder of `--copies` copies of the scenario, per copy (process start, loading, integration,
+reports and the final flush to disk), with plots (`--plots both`, the default) and without
+(`--plots none`), at each `--jobs`: the median of `--e2e-repeats` runs. The copies and their
+reports go under target/ (on disk) unless `--tmpfs` (/dev/shm) or `--scratch DIR` says
+otherwise.
 """
 import json
 import os
@@ -223,53 +228,88 @@ def wingrange_compute_time(scenario, repeats):
     return json.loads(out)["median_s"]
 
 
-def time_wingrange(scenario, copies, repeats, scratch):
-    """Median wall time per trajectory of `wingrange run --jobs 1` on `copies` copies."""
-    folder = scratch / "copies"
-    folder.mkdir()
+def write_copies(scenario, copies, folder):
+    """`copies` copies of `scenario` in `folder`, each with its own name (its report folder)."""
+    folder.mkdir(parents=True)
     text = scenario.read_text()
     name = next(l.split(":", 1)[1].strip() for l in text.splitlines() if l.startswith("name:"))
     for i in range(copies):
         (folder / f"c{i:04}.yaml").write_text(text.replace(f"name: {name}", f"name: {name}-{i}"))
+
+
+def time_wingrange(folder, copies, repeats, scratch, jobs, plots):
+    """Median wall time per scenario of `wingrange run --jobs J --plots P` on the copies in
+    `folder`, reports written under `scratch` (the final flush to disk included)."""
     per = []
     for _ in range(repeats):
         reports = scratch / "reports"
         shutil.rmtree(reports, ignore_errors=True)
         t0 = time.perf_counter()
         # The copies include the bundled propulsion file, outside their scratch folder.
-        subprocess.run([str(WINGRANGE), "run", "--jobs", "1", "--allow-outside-tree",
-                        "--reports", str(reports), str(folder)],
+        subprocess.run([str(WINGRANGE), "run", "--jobs", str(jobs), "--plots", plots,
+                        "--allow-outside-tree", "--reports", str(reports), str(folder)],
                        cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
         per.append((time.perf_counter() - t0) / copies)
+    shutil.rmtree(scratch / "reports", ignore_errors=True)
     return statistics.median(per)
+
+
+def option(args, name, default):
+    return args[args.index(name) + 1] if name in args else default
+
+
+def scratch_parent(args):
+    """Where the copies and their reports go: `--scratch DIR`, or `--tmpfs` (/dev/shm), or by
+    default target/ in the repository (on disk, as a user's reports folder would be)."""
+    if "--scratch" in args:
+        return Path(option(args, "--scratch", ""))
+    if "--tmpfs" in args and Path("/dev/shm").is_dir():
+        return Path("/dev/shm")
+    (ROOT / "target").mkdir(exist_ok=True)
+    return ROOT / "target"
+
+
+def end_to_end(case, p_time, args):
+    """Print `wingrange run` per scenario, with and without plots, at each --jobs."""
+    copies = int(option(args, "--copies", "200"))
+    repeats = int(option(args, "--e2e-repeats", "3"))
+    parent = scratch_parent(args)
+    with tempfile.TemporaryDirectory(dir=parent, prefix="wingrange-peer-") as tmp:
+        scratch = Path(tmp)
+        write_copies(case["scenario"], copies, scratch / "copies")
+        print(f"  end to end: `wingrange run` on {copies} copies, reports under {parent},"
+              f" median of {repeats} runs:")
+        for jobs in [int(j) for j in option(args, "--jobs", "1,2").split(",")]:
+            for plots in ["both", "none"]:
+                t = time_wingrange(scratch / "copies", copies, repeats, scratch, jobs, plots)
+                print(f"    --jobs {jobs} --plots {plots:4}: {t * 1e3:8.3f} ms per scenario;"
+                      f" scipy bare / that = {p_time / t:7.2f}")
 
 
 def main():
     args = sys.argv[1:]
-    repeats = int(args[args.index("--repeats") + 1]) if "--repeats" in args else 21
-    copies = int(args[args.index("--copies") + 1]) if "--copies" in args else 20
+    repeats = int(option(args, "--repeats", "21"))
     if not WINGRANGE.exists():
         sys.exit("build wingrange first: cargo build --release")
-    shm = Path("/dev/shm")
-    print(f"repeats {repeats}, wingrange on {copies} copies per repeat; numpy {np.__version__}")
+    load = os.getloadavg() if hasattr(os, "getloadavg") else (float("nan"),) * 3
+    print(f"repeats {repeats}; numpy {np.__version__}; load average"
+          f" {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
     for make in [lambda _: sphere_case(), vertical_d_iii_case]:
         case = make(None)
-        with tempfile.TemporaryDirectory(dir=shm if shm.is_dir() else None) as tmp:
-            scratch = Path(tmp)
-            rep = scratch / "one"
+        with tempfile.TemporaryDirectory() as tmp:
+            rep = Path(tmp) / "one"
             subprocess.run([str(WINGRANGE), "run", "--reports", str(rep), str(case["scenario"])],
                            cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
             summary = json.loads(next(rep.glob("*/summary.json")).read_text())
-            w_value, w_calls = case["wingrange_value"](summary), wingrange_rhs_count(summary)
-            p_value, p_calls = case["fly"]()
-            peer_times = []
-            for _ in range(repeats):
-                t0 = time.perf_counter()
-                case["fly"]()
-                peer_times.append(time.perf_counter() - t0)
-            p_time = statistics.median(peer_times)
-            w_time = wingrange_compute_time(case["scenario"], max(repeats, 201))
-            w_e2e = time_wingrange(case["scenario"], copies, min(repeats, 3), scratch)
+        w_value, w_calls = case["wingrange_value"](summary), wingrange_rhs_count(summary)
+        p_value, p_calls = case["fly"]()
+        peer_times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            case["fly"]()
+            peer_times.append(time.perf_counter() - t0)
+        p_time = statistics.median(peer_times)
+        w_time = wingrange_compute_time(case["scenario"], max(repeats, 201))
         rel = abs(w_value - p_value) / abs(p_value)
         print(f"\n{case['name']}")
         print(f"  wingrange {w_value:.10f}   scipy DOP853 {p_value:.10f}   relative difference {rel:.1e}"
@@ -277,8 +317,8 @@ def main():
         print(f"  RHS evaluations: wingrange {w_calls}, scipy {p_calls}")
         print(f"  per trajectory: wingrange {w_time * 1e3:.4f} ms (compute), scipy {p_time * 1e3:.3f} ms;"
               f" scipy / wingrange = {p_time / w_time:.0f}")
-        print(f"  wingrange end to end (`run --jobs 1`, {copies} copies, reports and plots on tmpfs):"
-              f" {w_e2e * 1e3:.1f} ms per scenario; scipy / that = {p_time / w_e2e:.3f}")
+        if "--no-end-to-end" not in args:
+            end_to_end(case, p_time, args)
 
 
 if __name__ == "__main__":
