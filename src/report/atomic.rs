@@ -10,6 +10,8 @@ use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+use std::sync::mpsc::{SyncSender, sync_channel};
+use std::thread::JoinHandle;
 
 /// Marker of a temporary being written, `.<name>.tmp-wingrange-<pid>`.
 const TEMPORARY_MARKER: &str = ".tmp-wingrange-";
@@ -26,36 +28,72 @@ fn sibling(path: &Path, marker: &str) -> PathBuf {
     dir.join(format!(".{name}{marker}{}", std::process::id()))
 }
 
-/// The outputs written while a [`DurableBatch`] is open, made durable when it closes; `None`
-/// when no batch is open (each file is then flushed as it is written).
-static PENDING: Mutex<Option<Vec<PathBuf>>> = Mutex::new(None);
+/// How many written files may wait for the flusher thread before a writer waits for it (each
+/// waiting file holds an open file descriptor).
+const QUEUE: usize = 64;
 
-/// One flush to disk for all of a run's outputs instead of one per file: while the batch is
-/// open, files are still written to a staging name and renamed into place (a reader never
-/// sees half a file), but their flush to disk (`fsync`) is deferred to [`DurableBatch::finish`],
-/// which flushes every file and folder written, back to back, once the run's writing is done.
-/// The flushes after the first find little left to write, so a run pays about one disk
-/// round trip instead of one per file. A crash before `finish` can leave that run's files
-/// incomplete on disk; the next run replaces them.
+/// The open batch, `None` when no batch is open (each file is then flushed as it is
+/// written).
+static PENDING: Mutex<Option<Batch>> = Mutex::new(None);
+
+/// An open [`DurableBatch`]: the queue of written files to its flusher thread, and where each
+/// file went (a file, or a report folder renamed into place), whose folders are flushed when
+/// the batch closes.
+struct Batch {
+    queue: SyncSender<fs::File>,
+    flusher: JoinHandle<std::io::Result<()>>,
+    targets: Vec<PathBuf>,
+}
+
+/// One flush to disk per run instead of one wait per file: while the batch is open, files
+/// are still written to a staging name and renamed into place (a reader never sees half a
+/// file), but their flush to disk (`fsync`) is handed to a flusher thread, which flushes
+/// each written file (by its open handle, so the rename does not matter) while the run goes
+/// on computing the next report; the disk's writing overlaps the run's computing instead of
+/// following it. [`DurableBatch::finish`] waits for the flusher, then flushes the folders the
+/// files were renamed into. A crash before `finish` can leave that run's files incomplete on
+/// disk; the next run replaces them.
 #[derive(Debug)]
 pub struct DurableBatch {
     open: bool,
 }
 
-/// Open a batch (see [`DurableBatch`]).
+/// Open a batch (see [`DurableBatch`]). Where no thread can be started, files are flushed as
+/// they are written.
 pub fn defer_durability() -> DurableBatch {
-    *pending() = Some(Vec::new());
+    let _ = flush_pending(); // a batch left open before is closed first
+    let (queue, files) = sync_channel::<fs::File>(QUEUE);
+    let flusher = std::thread::Builder::new()
+        .name("wingrange-flush".into())
+        .spawn(move || {
+            let mut first = Ok(());
+            for file in files {
+                let flushed = file.sync_all();
+                if first.is_ok() {
+                    first = flushed;
+                }
+            }
+            first
+        });
+    if let Ok(flusher) = flusher {
+        *pending() = Some(Batch {
+            queue,
+            flusher,
+            targets: Vec::new(),
+        });
+    }
     DurableBatch { open: true }
 }
 
-fn pending() -> std::sync::MutexGuard<'static, Option<Vec<PathBuf>>> {
+fn pending() -> std::sync::MutexGuard<'static, Option<Batch>> {
     PENDING
         .lock()
         .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 impl DurableBatch {
-    /// Flush every output written since the batch opened, and close it.
+    /// Wait for every output written since the batch opened to be flushed, flush their
+    /// folders, and close the batch.
     pub fn finish(mut self) -> std::io::Result<()> {
         self.open = false;
         flush_pending()
@@ -71,33 +109,27 @@ impl Drop for DurableBatch {
     }
 }
 
-/// Flush the files and folders the open batch noted (each once), then their folders, and
-/// close the batch.
+/// Close the open batch, if any: wait for its flusher, then flush the folders its files were
+/// renamed into (a report folder itself and the folder holding it; a file's folder). Returns
+/// the first error.
 fn flush_pending() -> std::io::Result<()> {
-    let written: std::collections::BTreeSet<PathBuf> =
-        pending().take().unwrap_or_default().into_iter().collect();
+    let Some(batch) = pending().take() else {
+        return Ok(());
+    };
+    drop(batch.queue); // the flusher ends when the queue is empty
+    let flushed = batch
+        .flusher
+        .join()
+        .unwrap_or_else(|_| Err(std::io::Error::other("the flushing thread failed")));
     let mut folders = std::collections::BTreeSet::new();
-    for path in written {
+    for path in batch.targets {
         if path.is_dir() {
-            for entry in fs::read_dir(&path)? {
-                sync_file(&entry?.path())?;
-            }
             folders.insert(path.clone());
-        } else {
-            sync_file(&path)?;
         }
         folders.insert(path.parent().unwrap_or(Path::new(".")).to_path_buf());
     }
+    flushed?;
     folders.iter().try_for_each(|f| sync_folder(f))
-}
-
-/// Flush one file; a file removed since it was written has nothing left to flush.
-fn sync_file(path: &Path) -> std::io::Result<()> {
-    match fs::File::open(path) {
-        Ok(f) => f.sync_all(),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
-        Err(e) => Err(e),
-    }
 }
 
 /// Flush a folder's entries (the names renamed into it). Where a folder cannot be opened as
@@ -109,19 +141,24 @@ fn sync_folder(folder: &Path) -> std::io::Result<()> {
     }
 }
 
-/// Flush `file` now, or note `target` (where it will be renamed to) for the open batch.
-fn sync_or_defer(file: &fs::File, target: &Path) -> std::io::Result<()> {
-    if let Some(list) = pending().as_mut() {
-        list.push(target.to_path_buf());
-        return Ok(());
+/// Flush `file` now, or hand it to the open batch's flusher, noting `target` (where it will
+/// be renamed to, or the folder it will be renamed with) for the batch's folder flush.
+fn sync_or_defer(file: fs::File, target: &Path) -> std::io::Result<()> {
+    let queue = pending().as_mut().map(|batch| {
+        batch.targets.push(target.to_path_buf());
+        batch.queue.clone()
+    });
+    match queue {
+        // Waits while the queue is full; a flusher that has ended leaves the flush here.
+        Some(queue) => queue.send(file).or_else(|unsent| unsent.0.sync_all()),
+        None => file.sync_all(),
     }
-    file.sync_all()
 }
 
 fn write_synced(path: &Path, bytes: &[u8], target: &Path) -> std::io::Result<()> {
     let mut file = fs::File::create(path)?;
     file.write_all(bytes)?;
-    sync_or_defer(&file, target)
+    sync_or_defer(file, target)
 }
 
 /// Write `bytes` to `path` atomically.
@@ -265,7 +302,7 @@ mod tests {
         let batch = defer_durability();
         write_atomic(&dir.join("a.json"), b"a").unwrap();
         replace_folder(&dir.join("scenario"), &[("summary.json", b"{}")]).unwrap();
-        assert!(pending().as_ref().is_some_and(|p| !p.is_empty()));
+        assert!(pending().as_ref().is_some_and(|p| !p.targets.is_empty()));
         batch.finish().unwrap();
         assert!(pending().is_none(), "the batch is still open");
         assert_eq!(fs::read(dir.join("a.json")).unwrap(), b"a");
