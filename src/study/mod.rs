@@ -131,9 +131,20 @@ fn own_problems(file: &Path, options: &LoadOptions, overrides: &[Override]) -> V
     }
 }
 
+/// Whether the YAML `text` may hold a `study:` key. A key spells `study` in the text, plainly
+/// or quoted, unless a double-quoted escape spells a letter of it; so a text with neither
+/// `study` nor a backslash has none, and `run` need not parse every scenario file twice (a
+/// scenario with a large table spent about as long in this parse as in its flight).
+fn may_hold_study(text: &str) -> bool {
+    text.contains("study") || text.contains('\\')
+}
+
 /// Read the study of the scenario `file`; `Ok(None)` if it has no `study:` block.
 pub fn load(file: &Path, options: &LoadOptions) -> Result<Option<Study>, InputError> {
     let text = scenario::read_text(file)?;
+    if !may_hold_study(&text) {
+        return Ok(None);
+    }
     let raw: raw::ScenarioFile = scenario::parse_str(file, &text)?;
     let Some(sf) = raw.study else {
         return Ok(None);
@@ -904,4 +915,14 @@ pub fn merge(study: &Study, reports: &Path) -> Result<Ran, String> {
         dir,
         checks,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn only_a_text_spelling_study_or_holding_an_escape_may_hold_a_study_block() {
+        assert!(super::may_hold_study("name: x\nstudy:\n  sweep: []\n"));
+        assert!(super::may_hold_study("{ name: x, \"stu\\x64y\": {} }"));
+        assert!(!super::may_hold_study("name: x\nphases: []\n"));
+    }
 }
