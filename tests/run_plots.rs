@@ -68,7 +68,7 @@ fn plots_none_writes_no_plot_and_the_same_summaries_csvs_and_verdicts() {
     let (full, none) = (files(&full_dir), files(&none_dir));
     let pngs = full.keys().filter(|p| has_extension(p, "png")).count();
     assert!(
-        pngs >= 3 * 5 + 1,
+        pngs > 3 * 5,
         "{pngs} PNGs: the standard five per scenario and a declared one"
     );
     assert!(
