@@ -32,7 +32,7 @@ fn err<E: std::fmt::Display>(e: E) -> String {
 }
 
 /// Render `chart` as PNG bytes (RGB, 8 bit), deflated at zlib level 1 with every row
-/// filtered `Up` (see [`encode_png`]).
+/// filtered `Up` (see `encode_png`).
 pub fn png(chart: &Chart) -> Result<Vec<u8>, String> {
     let mut pixels = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
     {
@@ -47,8 +47,8 @@ pub fn png(chart: &Chart) -> Result<Vec<u8>, String> {
 /// the setting; the setting trades size for time. The png crate's default (zlib level 6,
 /// adaptive row filters) spent about 80 % of a scenario report's time deflating (8.5 ms a
 /// plot); level 1 with the `Up` filter (each row minus the row above: a plot's rows are
-/// mostly alike) is 3.5-5x faster for files about 40 % larger (docs/performance.md,
-/// "Plots: where a scenario report's time goes"). Same pixels, same settings, same bytes.
+/// mostly alike) is 3.5-5x faster for files about 40 % larger (docs/performance.md, "End to
+/// end: `wingrange run` with and without plots"). Same pixels, same settings, same bytes.
 fn encode_png(pixels: &[u8]) -> Result<Vec<u8>, String> {
     let mut out = Vec::new();
     let mut encoder = png::Encoder::new(&mut out, WIDTH, HEIGHT);
