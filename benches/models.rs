@@ -6,6 +6,7 @@ use std::hint::black_box;
 use std::path::Path;
 use wingrange::aero::{AeroModel, Evaluation, FlightCondition};
 use wingrange::atmosphere::us1976;
+use wingrange::report::PlotFiles;
 use wingrange::scenario::load;
 use wingrange::sim::simulate;
 
@@ -98,21 +99,27 @@ fn a_case_iii() -> (wingrange::scenario::Scenario, wingrange::sim::Trajectory) {
     (sc, traj)
 }
 
-/// A scenario report's contents (summary, trajectory CSV, the run's PNG and SVG plots)
-/// computed in memory: the compute part of writing a report, without I/O.
-#[divan::bench(sample_count = 10)]
-fn scenario_report_compute(bencher: divan::Bencher) {
+/// A scenario report's contents (summary, trajectory CSV, the run's plots in the formats of
+/// `run --plots`) computed in memory: the compute part of writing a report, without I/O.
+#[divan::bench(sample_count = 10, args = [PlotFiles::Both, PlotFiles::Png, PlotFiles::Svg, PlotFiles::None])]
+fn scenario_report_compute(bencher: divan::Bencher, plots: PlotFiles) {
     use wingrange::report::{csv, figures, summary};
     let (sc, traj) = a_case_iii();
     bencher.bench_local(|| {
         let json = summary::summary_json(&sc, &traj, &[], None).to_string();
         let csv = csv::trajectory_csv(&sc, &traj);
         let caption = figures::scenario::caption(&sc);
-        let plots: usize = figures::scenario::charts(&sc.name, &caption, &traj)
+        let charts = match plots {
+            PlotFiles::None => Vec::new(),
+            _ => figures::scenario::charts(&sc.name, &caption, &traj),
+        };
+        let plot_bytes: usize = charts
             .iter()
-            .map(|c| figures::rendered(c).map_or(0, |r| r.iter().map(|f| f.1.len()).sum()))
+            .map(|c| {
+                figures::rendered_as(c, plots).map_or(0, |r| r.iter().map(|f| f.1.len()).sum())
+            })
             .sum();
-        json.len() + csv.len() + plots
+        json.len() + csv.len() + plot_bytes
     });
 }
 
