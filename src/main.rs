@@ -258,7 +258,7 @@ fn run(
     if files.is_empty() {
         return run_studies(&studies, &options, reports, settings.jobs, shard);
     }
-    let scenarios = match load_judgeable(&files, &options, set) {
+    let scenarios = match load_judgeable(&files, &options, set, settings.jobs) {
         Ok(s) => s,
         Err(code) => return code,
     };
@@ -330,14 +330,16 @@ fn finish_reports(
     unwritten
 }
 
-/// The scenarios of `files` loaded (with `--set` overrides) and judgeable (each has a check
-/// or a record), or the exit code after printing why not; warnings are printed.
+/// The scenarios of `files` loaded on up to `jobs` threads (with `--set` overrides) and
+/// judgeable (each has a check or a record), or the exit code after printing why not;
+/// warnings are printed.
 fn load_judgeable(
     files: &[PathBuf],
     options: &scenario::LoadOptions,
     set: &[Override],
+    jobs: usize,
 ) -> Result<Vec<scenario::Scenario>, ExitCode> {
-    let scenarios = suite::load_all_with(files, options, set).map_err(|errors| {
+    let scenarios = suite::load_all_on(files, options, set, jobs).map_err(|errors| {
         for e in errors {
             say!("{e}");
         }

@@ -210,6 +210,26 @@ pub fn load_all_with(
     options: &scenario::LoadOptions,
     overrides: &[crate::scenario::overrides::Override],
 ) -> Result<Vec<Scenario>, Vec<InputError>> {
+    load_all_on(files, options, overrides, 1)
+}
+
+/// [`load_all_with`], `files` themselves loaded on up to `jobs` threads (each file's load is
+/// independent of the others'); the scenarios and errors, and their order, do not depend on
+/// `jobs`.
+pub fn load_all_on(
+    files: &[PathBuf],
+    options: &scenario::LoadOptions,
+    overrides: &[crate::scenario::overrides::Override],
+    jobs: usize,
+) -> Result<Vec<Scenario>, Vec<InputError>> {
+    let load = |file: &PathBuf, named: bool| {
+        if named && !overrides.is_empty() {
+            crate::scenario::overrides::load_with_overrides(file, options, overrides)
+        } else {
+            scenario::load_with(file, options)
+        }
+    };
+    let mut named = on_threads(files, jobs, |f| load(f, true));
     let mut loaded: BTreeMap<PathBuf, usize> = BTreeMap::new();
     let mut scenarios = Vec::new();
     let mut errors = Vec::new();
@@ -221,10 +241,9 @@ pub fn load_all_with(
         if loaded.contains_key(&key(&file)) {
             continue;
         }
-        let loaded_file = if k <= files.len() && !overrides.is_empty() {
-            crate::scenario::overrides::load_with_overrides(&file, options, overrides)
-        } else {
-            scenario::load_with(&file, options)
+        let loaded_file = match named.get_mut(k - 1).and_then(Option::take) {
+            Some(done) => done,
+            None => load(&file, k <= files.len()),
         };
         match loaded_file {
             Ok(sc) => {
