@@ -6,6 +6,7 @@ use std::hint::black_box;
 use std::path::Path;
 use wingrange::aero::{AeroModel, Evaluation, FlightCondition};
 use wingrange::atmosphere::us1976;
+use wingrange::report::PlotFiles;
 use wingrange::scenario::load;
 use wingrange::sim::simulate;
 
@@ -99,21 +100,27 @@ fn a_case_iii() -> (wingrange::scenario::Scenario, wingrange::sim::Trajectory) {
     (sc, traj)
 }
 
-/// A scenario report's contents (summary, trajectory CSV, the run's PNG and SVG plots)
-/// computed in memory: the compute part of writing a report, without I/O.
-#[divan::bench(sample_count = 10)]
-fn scenario_report_compute(bencher: divan::Bencher) {
+/// A scenario report's contents (summary, trajectory CSV, the run's plots in the formats of
+/// `run --plots`) computed in memory: the compute part of writing a report, without I/O.
+#[divan::bench(sample_count = 10, args = [PlotFiles::Both, PlotFiles::Png, PlotFiles::Svg, PlotFiles::None])]
+fn scenario_report_compute(bencher: divan::Bencher, plots: PlotFiles) {
     use wingrange::report::{csv, figures, summary};
     let (sc, traj) = a_case_iii();
     bencher.bench_local(|| {
         let json = summary::summary_json(&sc, &traj, &[], None).to_string();
         let csv = csv::trajectory_csv(&sc, &traj);
         let caption = figures::scenario::caption(&sc);
-        let plots: usize = figures::scenario::charts(&sc.name, &caption, &traj)
+        let charts = match plots {
+            PlotFiles::None => Vec::new(),
+            _ => figures::scenario::charts(&sc.name, &caption, &traj),
+        };
+        let plot_bytes: usize = charts
             .iter()
-            .map(|c| figures::rendered(c).map_or(0, |r| r[0].1.len() + r[1].1.len()))
+            .map(|c| {
+                figures::rendered_as(c, plots).map_or(0, |r| r.iter().map(|f| f.1.len()).sum())
+            })
             .sum();
-        json.len() + csv.len() + plots
+        json.len() + csv.len() + plot_bytes
     });
 }
 
@@ -128,8 +135,14 @@ fn ten_scenario_reports_written(bencher: divan::Bencher, batched: bool) {
         let batch = batched.then(wingrange::report::defer_durability);
         for i in 0..10 {
             let dir = root.join(format!("a-{i}"));
-            wingrange::report::write_scenario_report(&dir, &sc, Ok(&traj), &[])
-                .unwrap_or_else(|e| panic!("{e}"));
+            wingrange::report::write_scenario_report(
+                &dir,
+                &sc,
+                Ok(&traj),
+                &[],
+                wingrange::report::PlotFiles::Both,
+            )
+            .unwrap_or_else(|e| panic!("{e}"));
         }
         if let Some(batch) = batch {
             batch.finish().unwrap_or_else(|e| panic!("{e}"));
