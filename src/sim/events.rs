@@ -8,7 +8,7 @@ use crate::scenario::Direction;
 pub const ON_ROOT: f64 = 1e-12;
 
 /// How far along the derivative a start on a root is read, s.
-const DEPARTURE_S: f64 = 1e-6;
+pub const DEPARTURE_S: f64 = 1e-6;
 
 /// `g(t, y)` as a step starts, or, when the start lies on the root (|g| <= [`ON_ROOT`]),
 /// `g(t + e, y + e f)` with `f` the derivative there and e = 1 us: the side of zero the flight

@@ -246,11 +246,12 @@ impl<'a> Runner<'a> {
             s.velocity_m_s.abs() / air.ambient(s.altitude_m).speed_of_sound_m_s
         };
         let mach = mach_of(y);
-        // On a join: whether the Mach number rises, a microsecond along the derivative.
+        // On a join: whether the Mach number rises, read along the derivative as a start on
+        // a watched root is ([`super::events::DEPARTURE_S`]).
         let rising = || {
             let mut f = StateVector::zeros();
             self.dynamics(mode, t).vector_derivative(t, y, &mut f);
-            mach_of(&(y + f * 1e-6)) > mach
+            mach_of(&(y + f * super::events::DEPARTURE_S)) > mach
         };
         // Where the atmosphere is evaluated as it is (above 86 km), so are the aerodynamics.
         let mach_piece = if air.is_model_as_is() {
