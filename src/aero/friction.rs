@@ -22,7 +22,9 @@ pub fn sutherland_viscosity(temperature_k: f64) -> f64 {
     if !(temperature_k.is_finite() && temperature_k > 0.0) {
         return f64::NAN;
     }
-    SUTHERLAND_BETA * temperature_k.powf(1.5) / (temperature_k + SUTHERLAND_S_K)
+    // T^1.5 as T sqrt(T): a square root instead of a general power (every right-hand side
+    // computes the Reynolds number).
+    SUTHERLAND_BETA * temperature_k * temperature_k.sqrt() / (temperature_k + SUTHERLAND_S_K)
 }
 
 /// Reynolds number Re = rho V L / mu(T), with mu by [`sutherland_viscosity`] (SI units).
