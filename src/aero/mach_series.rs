@@ -54,7 +54,7 @@ impl MachSeries {
         let i = (x.floor() as usize).min(n - 2);
         let (s, r) = (x - i as f64, 1.0 - (x - i as f64));
         let (v, c) = (&self.values, &self.curvatures);
-        r * v[i] + s * v[i + 1] + ((r * r * r - r) * c[i] + (s * s * s - s) * c[i + 1]) / 6.0
+        super::smooth::spline_between((r, s), (v[i], c[i]), (v[i + 1], c[i + 1]), 1.0)
     }
 }
 

@@ -181,8 +181,19 @@ pub fn spline_cell(points: &[(f64, f64)], c: &[f64], i: usize, x: f64) -> f64 {
     let ((x0, y0), (x1, y1)) = (points[i], points[i + 1]);
     let h = x1 - x0;
     let a = (x1 - x) / h;
-    let b = 1.0 - a;
-    a * y0 + b * y1 + ((a * a * a - a) * c[i] + (b * b * b - b) * c[i + 1]) * h * h / 6.0
+    spline_between((a, 1.0 - a), (y0, c[i]), (y1, c[i + 1]), h)
+}
+
+/// A cubic spline's value on one cell of width `h` from its ends' values y and curvatures c,
+/// at the point with weights a = (x1 - x)/h and b = 1 - a (the caller's, so that a grid's
+/// own arithmetic stays bit for bit): a y0 + b y1 + ((a^3 - a) c0 + (b^3 - b) c1) h^2 / 6.
+pub fn spline_between(
+    (a, b): (f64, f64),
+    (y0, c0): (f64, f64),
+    (y1, c1): (f64, f64),
+    h: f64,
+) -> f64 {
+    a * y0 + b * y1 + ((a * a * a - a) * c0 + (b * b * b - b) * c1) * h * h / 6.0
 }
 
 #[cfg(test)]
