@@ -38,23 +38,29 @@ fn a_flight_through_the_layers_rejects_few_steps() {
     common::assert_few_rejected_steps(&fly(&scenario(&constant_drag_vertical("{}", TO_IMPACT))));
 }
 
-/// The apogee at rtol = atol = 1e-10, 1e-11 and 1e-12 agrees within 10 micrometres (5.5
-/// measured; stepping across the kinks, the three spread over 26 micrometres, and the
-/// results at 1e-12 and 1e-13 still differed by 22).
+/// The apogee at rtol = atol = 1e-10, 1e-11 and 1e-12, located on exact trial steps
+/// (`location: exact_step`, so the spread is the stepping's own), agrees within 10
+/// micrometres (5.5 measured; stepping across the kinks, the three spread over 26
+/// micrometres, and the results at 1e-12 and 1e-13 still differed by 22). On DOP853's
+/// continuous extension (the default) every layer base crossed adds the extension's error:
+/// the three then agree within the relative tolerance of 1e-10 (27 micrometres; 20
+/// measured).
 #[test]
 fn the_apogee_converges_with_the_tolerance() {
-    let apogee = |tol: &str| {
+    let apogee = |tol: &str, location: &str| {
         let phases = "  - { name: powered, guidance: vertical, until: [ burnout ] }
   - { name: coast, guidance: vertical, until: [ apogee ] }
 ";
-        let solver = format!("{{ rtol: {tol}, atol: {tol} }}");
+        let solver = format!("{{ rtol: {tol}, atol: {tol}, location: {location} }}");
         let t = fly(&scenario(&constant_drag_vertical(&solver, phases)));
         common::event(&t, "apogee").state.altitude_m
     };
-    let values = ["1.0e-10", "1.0e-11", "1.0e-12"].map(apogee);
-    let spread = values.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))
-        - values.iter().fold(f64::INFINITY, |m, v| m.min(*v));
-    assert!(spread < 1e-5, "{values:?}");
+    for (location, bound) in [("exact_step", 1e-5), ("interpolant", 1e-10 * 268_600.0)] {
+        let values = ["1.0e-10", "1.0e-11", "1.0e-12"].map(|tol| apogee(tol, location));
+        let spread = values.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))
+            - values.iter().fold(f64::INFINITY, |m, v| m.min(*v));
+        assert!(spread < bound, "{location}: {values:?}");
+    }
 }
 
 /// A coast whose apogee lies 2 m above the tropopause (U.S. 1976's first layer base, at

@@ -121,32 +121,48 @@ fn a_flight_path_needs_a_speed() {
 }
 
 /// Dop853 results converge as the tolerance tightens: the apogee altitude (270 km) of a
-/// powered vertical flight through the 1976 atmosphere with the thesis's drag build-up is
-/// within 0.1 mm of its 1e-12 value at every tolerance from 1e-6 to 1e-10. That needs legs
-/// locked to pieces of the atmosphere and of the build-up's Mach range (its transonic
-/// joins and the knots of Love's base-pressure spline, `aero::MachPiece`): with the steps
-/// crossing those joins the 1e-10 result was 1.4 mm away (docs/performance.md).
+/// powered vertical flight through the 1976 atmosphere with the thesis's drag build-up,
+/// against its value at 1e-12. That needs legs locked to pieces of the atmosphere and of
+/// the build-up's Mach range (its transonic joins and the knots of Love's base-pressure
+/// spline, `aero::MachPiece`): with the steps crossing those joins the 1e-10 result was
+/// 1.4 mm away (docs/performance.md).
+///
+/// * With events located on exact trial steps (`location: exact_step`) the state at each
+///   breakpoint carries the step's own (8th-order) error only, so every tolerance from 1e-6
+///   to 1e-10 lies within 0.1 mm.
+/// * On DOP853's continuous extension (the default) each breakpoint adds the extension's
+///   7th-order error: the error shrinks with the tolerance, stays within the requested
+///   relative tolerance of the apogee, and within 0.1 mm at the default 1e-10.
 #[test]
 fn results_converge_as_the_tolerance_tightens() {
-    let apogee = |tol: &str| {
+    let apogee = |tol: &str, location: &str| {
         let yaml = format!(
-            "vehicle: ../scenarios/vehicles/config-a.yaml\npropulsion: ../scenarios/propulsion/case-iii.yaml\nsolver: {{ rtol: {tol}, atol: {tol} }}\nphases:\n  - {{ name: up, guidance: vertical, until: [ burnout ] }}\n  - {{ name: coast, guidance: vertical, until: [ apogee ] }}\n"
+            "vehicle: ../scenarios/vehicles/config-a.yaml\npropulsion: ../scenarios/propulsion/case-iii.yaml\nsolver: {{ rtol: {tol}, atol: {tol}, location: {location} }}\nphases:\n  - {{ name: up, guidance: vertical, until: [ burnout ] }}\n  - {{ name: coast, guidance: vertical, until: [ apogee ] }}\n"
         );
         let t = scenario_run(&yaml).unwrap_or_else(|e| panic!("{e}"));
         t.events_named("apogee")
             .next()
             .map_or(f64::NAN, |e| e.sample.state.altitude_m)
     };
-    let values: Vec<f64> = ["1.0e-6", "1.0e-8", "1.0e-10", "1.0e-12"]
-        .iter()
-        .map(|t| apogee(t))
-        .collect();
-    println!("apogee by tolerance: {values:?}");
-    let converged = values[3];
-    assert!(
-        values.iter().all(|v| (v - converged).abs() < 1e-4),
-        "{values:?}"
-    );
+    let tolerances = ["1.0e-6", "1.0e-8", "1.0e-10"];
+    for location in ["exact_step", "interpolant"] {
+        let converged = apogee("1.0e-12", location);
+        let errors: Vec<f64> = (tolerances.iter())
+            .map(|t| (apogee(t, location) - converged).abs())
+            .collect();
+        println!("{location}: apogee {converged} m, errors at {tolerances:?}: {errors:?} m");
+        let default_error = errors[2];
+        assert!(default_error < 1e-4, "{location}: {errors:?}");
+        if location == "exact_step" {
+            assert!(errors.iter().all(|e| *e < 1e-4), "{location}: {errors:?}");
+            continue;
+        }
+        for (error, tol) in errors.iter().zip(tolerances) {
+            let tol: f64 = tol.parse().unwrap_or(f64::NAN);
+            assert!(*error <= tol * converged, "{location}: {errors:?}");
+        }
+        assert!(errors.windows(2).all(|w| w[1] < w[0]), "{errors:?}");
+    }
 }
 
 /// A file beyond the size limit is refused before it is parsed.

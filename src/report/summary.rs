@@ -108,6 +108,7 @@ pub fn summary_json(
             "earth_shape": sc.earth.shape.name(),
             "gravity": sc.earth.gravity.name(),
             "integrator": sc.solver.method.name(),
+            "event_location": sc.solver.location.name(),
             "rtol": number(sc.solver.rtol),
             "atol": number(sc.solver.atol),
         },

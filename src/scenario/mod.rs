@@ -22,8 +22,8 @@ pub use diagnostic::{Diagnostic, InputError};
 pub use end_condition::{Direction, EndCondition, Watched};
 pub use guard::{MAX_STEPS_LIMIT, MAX_STORED_STEPS};
 pub use model::{
-    GuidanceLaw, InitialState, Method, Phase, PitchOver, Scenario, Schedule, ScheduleAxis,
-    SolverSettings, Stage, TurnRate, Vehicle,
+    GuidanceLaw, InitialState, Location, Method, Phase, PitchOver, Scenario, Schedule,
+    ScheduleAxis, SolverSettings, Stage, TurnRate, Vehicle,
 };
 use std::path::Path;
 pub use yaml::{parse_str, read_text, snippet};

@@ -69,9 +69,32 @@ impl Method {
     }
 }
 
+/// How an event's state inside an accepted step is found (`solver: { location: ... }`;
+/// `sim::locate`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Location {
+    /// On DOP853's continuous extension of order 7 (three right-hand-side evaluations per
+    /// located step), as scipy and Hairer's code locate events; Dopri5 takes exact steps.
+    Interpolant,
+    /// Every trial state one exact Runge-Kutta step from the step's start (about twelve
+    /// evaluations each): the state at an event carries the step's own error only.
+    ExactStep,
+}
+
+impl Location {
+    /// The scenario file's word for it (`solver: { location: ... }`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Location::Interpolant => "interpolant",
+            Location::ExactStep => "exact_step",
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverSettings {
     pub method: Method,
+    pub location: Location,
     pub rtol: f64,
     pub atol: f64,
     pub max_step_s: f64,
@@ -82,6 +105,7 @@ impl Default for SolverSettings {
     fn default() -> Self {
         SolverSettings {
             method: Method::Dop853,
+            location: Location::Interpolant,
             rtol: 1e-10,
             atol: 1e-10,
             max_step_s: 5.0,

@@ -4,6 +4,7 @@
 //! ode_solvers' `solout` runs after each accepted step and can stop the integration there,
 //! one step past the event; the event itself is then located by [`super::locate`].
 
+use super::continuous_extension::{StageLog, Stages};
 use super::dynamics::{Dynamics, StateVector};
 use super::events::{StepEnd, crosses, departing_value};
 use crate::scenario::Direction;
@@ -75,6 +76,9 @@ pub struct Leg {
     /// The derivative f(t, y) at the last two accepted points (`before`, `last`), as the
     /// solver reported them; at the leg's start, the one the leg computed there, or `None`.
     pub derivatives: EndDerivatives,
+    /// The right-hand-side evaluations of the leg's last accepted step after its first
+    /// stage ([`super::continuous_extension`]), when a watched function fired on it.
+    pub last_stages: Option<Stages>,
 }
 
 /// One point of an accepted step: time, state and, when the solver reported it, the
@@ -150,11 +154,16 @@ struct Watcher<'a, 'b> {
     derivatives: &'b mut EndDerivatives,
     /// Whether a watched function crossed on the last accepted step.
     fired: &'b mut bool,
+    /// Every right-hand-side evaluation, the last few kept.
+    log: StageLog,
+    /// The last accepted step's evaluations, kept when a watched function fired on it.
+    last_stages: &'b mut Option<Stages>,
 }
 
 impl System<f64, StateVector> for Watcher<'_, '_> {
     fn system(&self, t: f64, y: &StateVector, dy: &mut StateVector) {
         self.dynamics.vector_derivative(t, y, dy);
+        self.log.record(t, dy);
     }
 
     fn solout(&mut self, t: f64, y: &StateVector, dy: &StateVector) -> bool {
@@ -175,6 +184,9 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
         }
         self.previous = (t, *y);
         *self.fired = fired;
+        if fired {
+            *self.last_stages = self.log.last_stages();
+        }
         fired
     }
 }
@@ -204,11 +216,12 @@ impl Timed<'_, '_> {
 }
 
 impl System<f64, TimedVector> for Timed<'_, '_> {
-    fn system(&self, _t: f64, y: &TimedVector, dy: &mut TimedVector) {
+    fn system(&self, t: f64, y: &TimedVector, dy: &mut TimedVector) {
         let mut d = StateVector::zeros();
         self.0
             .dynamics
             .vector_derivative(y[6], &Timed::strip(y), &mut d);
+        self.0.log.record(t, &d);
         *dy = Timed::state(&d, 1.0);
     }
 
@@ -298,6 +311,7 @@ pub fn integrate_leg(
         last: f0,
     };
     let mut fired = false;
+    let mut last_stages = None;
     let watcher = Watcher {
         dynamics,
         events,
@@ -305,6 +319,8 @@ pub fn integrate_leg(
         previous: (t0, y0),
         derivatives: &mut derivatives,
         fired: &mut fired,
+        log: StageLog::default(),
+        last_stages: &mut last_stages,
     };
     if t1 <= t0 {
         return Ok(Leg {
@@ -313,6 +329,7 @@ pub fn integrate_leg(
             stats: SolverStats::default(),
             stop: Stop::Reached,
             derivatives,
+            last_stages: None,
         });
     }
     let (outcome, times, states) = solve(settings, watcher, (t0, y0), t1, first_step);
@@ -334,6 +351,7 @@ pub fn integrate_leg(
         },
         stop,
         derivatives,
+        last_stages,
     })
 }
 

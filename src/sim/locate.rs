@@ -1,31 +1,43 @@
 //! Event location: the time where an event function crosses zero inside one accepted step.
 //!
-//! The state at a trial time t in [t_a, t_b] is found by integrating from the step's start
-//! (t_a, y_a) with a first trial step of exactly t - t_a. Because the step from t_a to t_b was
-//! accepted, the shorter step is accepted too, so y(t) is one Runge-Kutta step: a smooth
-//! function of t of the method's order, with no step-selection noise. Every trial time costs
-//! one such step, so the search spends as few as it can:
+//! The search needs the state at trial times t in [t_a, t_b]. It reads it in one of two ways
+//! (`solver.location`):
 //!
-//! 1. The first trial is the crossing of the event function on the cubic Hermite interpolant
-//!    of the accepted step (its end states and derivatives, which the solver computed
-//!    anyway; Hairer, Norsett & Wanner, Solving ODEs I, Section II.6), found without any
-//!    right-hand-side evaluation.
-//! 2. Each exact trial state y(t), with its derivative f = dy/dt (the step's last stage),
-//!    gives a Newton step t - g / (dg/dt), with dg/dt the central difference of g along f.
-//!    When the Newton step is below a quarter of the tolerance, the next trial is twice the
-//!    Newton step past the root (at least a few ulps of t), which closes the bracket a
-//!    distance of the order of that step from the root.
-//! 3. A trial outside the bracket falls back to the Illinois variant of regula falsi
-//!    (Dowell & Jarratt, BIT 11, 1971) on the bracket's ends.
+//! * **On the step's continuous extension** (the default, DOP853 only): the 7th-order
+//!   polynomial DOP853 builds from the step's own stages and three more evaluations
+//!   ([`super::continuous_extension`]; Hairer, Norsett & Wanner, Solving ODEs I, Section
+//!   II.6), as scipy's `solve_ivp` and Hairer's code locate events. A trial reads the
+//!   state and its rate off the polynomial, at no evaluation, and the Newton steps below
+//!   use that rate; every event, breakpoints included, is bracketed to
+//!   [`EVENT_TIME_TOLERANCE_S`]. The state carries the extension's error, of the order of
+//!   the step's tolerance (docs/performance.md, "Breakpoints on DOP853's continuous
+//!   extension").
+//! * **On exact trial steps** (`exact_step`, and always with Dopri5): y(t) is found by
+//!   integrating from the step's start (t_a, y_a) with a first trial step of exactly
+//!   t - t_a. Because the step from t_a to t_b was accepted, the shorter step is accepted
+//!   too, so y(t) is one Runge-Kutta step: a smooth function of t of the method's order,
+//!   with no step-selection noise. Every trial costs one such step, so the search spends as
+//!   few as it can: each exact trial state y(t), with its derivative f = dy/dt (the step's
+//!   last stage), gives a Newton step t - g / (dg/dt), with dg/dt the central difference of
+//!   g along f; when the Newton step is below a quarter of the tolerance, the next trial is
+//!   twice the Newton step past the root (at least a few ulps of t), which closes the
+//!   bracket a distance of the order of that step from the root. An event that settles for
+//!   less ([`EventFunction::settle_within_s`]: the ends of a leg's pieces) stops at the
+//!   first exact state past its crossing within that distance.
 //!
-//! The bracket is kept from exact states only, and the search ends when it is no wider than
+//! Either way the first trial is the crossing of the event function on the cubic Hermite
+//! interpolant of the accepted step (its end states and derivatives, which the solver
+//! computed anyway), found without any right-hand-side evaluation; a trial outside the
+//! bracket falls back to the Illinois variant of regula falsi (Dowell & Jarratt, BIT 11,
+//! 1971) on the bracket's ends. The search ends when the bracket is no wider than
 //! [`EVENT_TIME_TOLERANCE_S`]. The event is placed at the bracket's after-crossing end, so
 //! the condition holds in the state handed to the next phase.
 
+use super::continuous_extension::{DenseStep, Stages};
 use super::dynamics::{Dynamics, StateVector};
 use super::events::{crosses, departing_value};
 use super::integrate::{EventFunction, LegFailure, SolverStats, StepPoint, integrate_leg};
-use crate::scenario::SolverSettings;
+use crate::scenario::{Location, Method, SolverSettings};
 
 /// Width of the final bracket around an event time, s.
 pub const EVENT_TIME_TOLERANCE_S: f64 = 1e-10;
@@ -48,20 +60,27 @@ pub struct Located {
     pub stats: SolverStats,
 }
 
-/// What the search needs to take exact trial steps from the step's start.
+/// What the search needs to find the state at a trial time inside the step: the step's
+/// continuous extension, or exact trial steps from the step's start.
 struct Stepper<'a> {
     settings: &'a SolverSettings,
     dynamics: &'a Dynamics<'a>,
     start: (f64, StateVector),
     stats: SolverStats,
+    dense: Option<DenseStep>,
 }
 
 impl Stepper<'_> {
-    /// The state at `t`, one step from the step's start, and the derivative there.
+    /// The state at `t` and the derivative there: on the step's continuous extension (its
+    /// rate) when there is one, else one step from the step's start (its last stage).
     fn state_at(&mut self, t: f64) -> Result<(StateVector, Option<StateVector>), LegFailure> {
         let (ta, ya) = self.start;
         if t - ta <= 0.0 {
             return Ok((ya, None));
+        }
+        if let Some(dense) = &self.dense {
+            let (y, f) = dense.with_rate(t);
+            return Ok((y, Some(f)));
         }
         let leg = integrate_leg(self.settings, self.dynamics, (ta, ya), t, &[], Some(t - ta))?;
         self.stats.add(leg.stats);
@@ -209,8 +228,8 @@ fn with_derivative(
 pub fn locate_first(
     settings: &SolverSettings,
     dynamics: &Dynamics<'_>,
-    a: StepPoint,
-    b: StepPoint,
+    (a, b): (StepPoint, StepPoint),
+    stages: Option<&Stages>,
     events: &[&dyn EventFunction],
 ) -> Result<Option<Located>, LegFailure> {
     let mut stepper = Stepper {
@@ -218,6 +237,7 @@ pub fn locate_first(
         dynamics,
         start: (a.t, a.y),
         stats: SolverStats::default(),
+        dense: None,
     };
     let mut fa = a.f;
     let mut derivative =
@@ -240,6 +260,15 @@ pub fn locate_first(
     }
     let (pa, fa) = with_derivative(StepPoint { f: fa, ..a }, dynamics, &mut stepper.stats);
     let (pb, fb) = with_derivative(b, dynamics, &mut stepper.stats);
+    if let (Method::Dop853, Location::Interpolant, Some(stages)) =
+        (settings.method, settings.location, stages)
+    {
+        let rhs = |t: f64, y: &StateVector, dy: &mut StateVector| {
+            dynamics.vector_derivative(t, y, dy);
+        };
+        stepper.dense = DenseStep::new(&rhs, (pa.t, &pa.y, &fa), (pb.t, &pb.y), stages);
+        stepper.stats.rhs_evaluations += stepper.dense.map_or(0, |d| d.evaluations);
+    }
     let hermite = Hermite {
         a: pa,
         fa,
@@ -372,7 +401,9 @@ fn bracket(
     let mut kept_side = 0i8;
     // Far from t = 0 the bracket cannot shrink below a few ulps of t.
     let tolerance = EVENT_TIME_TOLERANCE_S.max(4.0 * f64::EPSILON * b.abs());
-    let settle = event.settle_within_s();
+    // On the continuous extension a trial costs no evaluation: every event is bracketed to
+    // the tolerance.
+    let settle = event.settle_within_s().filter(|_| stepper.dense.is_none());
     // An event that settles for a state just past its crossing aims just past it.
     let mut trial = first.map(|t| t + 0.5 * settle.unwrap_or(0.0));
     for _ in 0..MAX_ITERATIONS {

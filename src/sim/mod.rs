@@ -3,9 +3,11 @@
 //! Each phase is integrated in legs; a leg ends at the next known time (a segment burnout, a
 //! time condition, the phase's guard) or just past a sign change of a watched event
 //! function, which [`locate`] then pins to within 1e-10 s. The next leg or phase starts from
-//! that exact state; the thrust law and guidance never change inside a leg, so the
+//! the state there (on the step's continuous extension, or one exact step from the step's
+//! start: `solver.location`); the thrust law and guidance never change inside a leg, so the
 //! right-hand side is smooth wherever the integrator steps.
 
+mod continuous_extension;
 pub mod dynamics;
 mod error;
 pub mod events;

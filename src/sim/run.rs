@@ -397,7 +397,8 @@ impl<'a> Runner<'a> {
                 let Some((step_a, step_b)) = leg.last_step() else {
                     return Ok((leg, LegStop::Unconfirmed, SolverStats::default()));
                 };
-                let found = locate_first(settings, dynamics, step_a, step_b, &functions)
+                let stages = leg.last_stages.as_ref();
+                let found = locate_first(settings, dynamics, (step_a, step_b), stages, &functions)
                     .map_err(|f| self.leg_failure(&phase.name, f, &last))?;
                 match found {
                     Some(found) => {

@@ -2,7 +2,7 @@
 
 use super::{Collector, non_negative, positive};
 use crate::earth::{Earth, MEAN_RADIUS_M};
-use crate::scenario::model::{InitialState, Method, SolverSettings};
+use crate::scenario::model::{InitialState, Location, Method, SolverSettings};
 use crate::scenario::raw;
 use crate::units::STANDARD_GRAVITY;
 use serde_saphyr::Spanned;
@@ -38,6 +38,10 @@ pub(super) fn build_solver(
         method: match s.method {
             raw::SolverMethod::Dop853 => Method::Dop853,
             raw::SolverMethod::Dopri5 => Method::Dopri5,
+        },
+        location: match s.location {
+            raw::SolverLocation::Interpolant => Location::Interpolant,
+            raw::SolverLocation::ExactStep => Location::ExactStep,
         },
         rtol: s.rtol.unwrap_or(d.rtol),
         atol: s.atol.unwrap_or(d.atol),

@@ -519,6 +519,10 @@ pub struct SolverFile {
     /// `dop853` (default) or `dopri5`.
     #[serde(default)]
     pub method: SolverMethod,
+    /// `interpolant` (default): events located on DOP853's continuous extension;
+    /// `exact_step`: on exact trial steps.
+    #[serde(default)]
+    pub location: SolverLocation,
     /// Relative tolerance; default 1e-10.
     pub rtol: Option<f64>,
     /// Absolute tolerance on the scaled state (km, km/s, rad, fraction of launch mass);
@@ -538,6 +542,16 @@ pub enum SolverMethod {
     Dop853,
     /// Dormand-Prince 5(4).
     Dopri5,
+}
+
+#[derive(Debug, Default, Clone, Copy, Deserialize, JsonSchema, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum SolverLocation {
+    /// On DOP853's 7th-order continuous extension of the step.
+    #[default]
+    Interpolant,
+    /// On exact Runge-Kutta trial steps from the step's start.
+    ExactStep,
 }
 
 #[derive(Debug, Default, Deserialize, JsonSchema)]

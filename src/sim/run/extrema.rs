@@ -97,16 +97,19 @@ impl Runner<'_> {
                 let found = locate_first(
                     &self.sc.solver,
                     dynamics,
-                    StepPoint {
-                        t: points[i].0,
-                        y: points[i].1,
-                        f: None,
-                    },
-                    StepPoint {
-                        t: points[i + 1].0,
-                        y: points[i + 1].1,
-                        f: None,
-                    },
+                    (
+                        StepPoint {
+                            t: points[i].0,
+                            y: points[i].1,
+                            f: None,
+                        },
+                        StepPoint {
+                            t: points[i + 1].0,
+                            y: points[i + 1].1,
+                            f: None,
+                        },
+                    ),
+                    None,
                     &[&slope],
                 )
                 .map_err(|f| self.leg_failure(phase, f, &points[i].1))?;
