@@ -506,9 +506,11 @@ impl BuildUp {
         };
         let span = 2.0 * w.panel_span_m;
         let aspect = span * span / w.area_m2;
-        let tan_half_chord = w.leading_edge_sweep_rad.tan()
-            - (w.root_chord_m - w.tip_chord_m()) / (2.0 * w.panel_span_m);
+        // Only the subsonic branch reads the half-chord sweep: its `tan` is not paid for in
+        // supersonic flight (it was 8 % of a vertical trajectory's time).
         let subsonic = |m: f64| {
+            let tan_half_chord = w.leading_edge_sweep_rad.tan()
+                - (w.root_chord_m - w.tip_chord_m()) / (2.0 * w.panel_span_m);
             let root = (4.0 + aspect * aspect * (1.0 - m * m + tan_half_chord.powi(2))).sqrt();
             2.0 * std::f64::consts::PI * aspect / (2.0 + root)
         };
