@@ -485,11 +485,17 @@ impl BuildUp {
         }
         if let Some(w) = &g.wing {
             (out.wing_friction, out.wing_wave) = self.surface_terms(w, c);
-            let k = self.induced_factor;
-            let per_alpha2 = bridged(c.machs(), |_| 0.0, |m| k / beta(m));
-            out.wing_induced = per_alpha2 * c.alpha_rad * c.alpha_rad * w.area_m2 / self.d2();
+            out.wing_induced =
+                self.induced_per_alpha2(c) * c.alpha_rad * c.alpha_rad * w.area_m2 / self.d2();
         }
         out
+    }
+
+    /// The wing's induced drag on wing area per rad^2 of incidence, K / beta supersonic and
+    /// none subsonic (Section V), bridged between.
+    fn induced_per_alpha2(&self, c: &FlightCondition) -> f64 {
+        let k = self.induced_factor;
+        bridged(c.machs(), |_| 0.0, |m| k / beta(m))
     }
 
     /// Wing lift slope on wing area, per rad: 4/beta supersonic (Section V); Helmbold-Diederich
@@ -549,11 +555,9 @@ impl BuildUp {
             ..*c
         };
         let cd0 = self.drag(&zero).zero_lift();
-        let unit = FlightCondition {
-            alpha_rad: 1.0,
-            ..*c
-        };
-        let k = self.drag(&unit).wing_induced;
+        // The induced drag at unit incidence, on d^2, without a second build-up.
+        let area = self.geometry.wing.map_or(0.0, |w| w.area_m2);
+        let k = self.induced_per_alpha2(c) * area / self.d2();
         if k <= 0.0 {
             return None;
         }
