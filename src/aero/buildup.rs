@@ -370,6 +370,14 @@ impl BuildUp {
         (self.drag(c).total(), self.lift_at(c))
     }
 
+    /// C_L at `c`, as [`Self::coefficients`] gives it, without the drag.
+    pub fn lift_coefficient(&self, c: &FlightCondition) -> f64 {
+        if let Some((_, cl)) = self.tabulated().and_then(|t| t.coefficients(self, c)) {
+            return cl;
+        }
+        self.lift_at(c)
+    }
+
     /// The vehicle's table if it is evaluated from one, built on first use (once per
     /// process for each distinct build-up: a process-wide cache keyed by the build-up's
     /// parameters, so that the members of a study share it).

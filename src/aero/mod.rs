@@ -72,6 +72,17 @@ impl Aerodynamics {
         }
     }
 
+    /// C_L on the reference area at flight condition `c`: the second of
+    /// [`Self::coefficients`], without the drag (the incidence search reads only the lift).
+    pub fn lift_coefficient(&self, c: &FlightCondition) -> f64 {
+        match &self.model {
+            AeroModel::Tables { lift, .. } => {
+                lift.as_ref().map_or(0.0, |t| t.value(c.mach, c.alpha_rad))
+            }
+            AeroModel::BuildUp(b) => b.lift_coefficient(c),
+        }
+    }
+
     /// The wing incidence, rad, at which C_L = `cl` at flight condition `c` (whose incidence is
     /// ignored), searched in [-`limit`, `limit`]. C_L is taken to increase with incidence (the
     /// build-up's is linear, Section V, so the first secant step is exact; a table's is
@@ -82,7 +93,7 @@ impl Aerodynamics {
             let alpha = cl / t.lift_per_alpha;
             return (alpha.abs() <= limit).then_some(alpha);
         }
-        let gap = |alpha_rad: f64| self.coefficients(&FlightCondition { alpha_rad, ..*c }).1 - cl;
+        let gap = |alpha_rad: f64| self.lift_coefficient(&FlightCondition { alpha_rad, ..*c }) - cl;
         let at_zero = gap(0.0);
         let (lo, hi) = if at_zero <= 0.0 {
             (0.0, limit)
