@@ -95,15 +95,21 @@ impl Aerodynamics {
         }
         let gap = |alpha_rad: f64| self.lift_coefficient(&FlightCondition { alpha_rad, ..*c }) - cl;
         let at_zero = gap(0.0);
-        let (lo, hi) = if at_zero <= 0.0 {
-            (0.0, limit)
+        let (lo, hi, g_lo, g_hi) = if at_zero <= 0.0 {
+            (0.0, limit, at_zero, gap(limit))
         } else {
-            (-limit, 0.0)
+            (-limit, 0.0, gap(-limit), at_zero)
         };
-        if gap(lo).signum() == gap(hi).signum() && gap(lo) != 0.0 && gap(hi) != 0.0 {
+        if g_lo.signum() == g_hi.signum() && g_lo != 0.0 && g_hi != 0.0 {
             return None;
         }
-        crate::numeric::illinois(gap, (lo, hi), INCIDENCE_TOLERANCE_RAD)
+        // The ends' values are known: the search evaluates only inside the bracket.
+        let known = |alpha: f64| match alpha {
+            a if a == lo => g_lo,
+            a if a == hi => g_hi,
+            a => gap(a),
+        };
+        crate::numeric::illinois(known, (lo, hi), INCIDENCE_TOLERANCE_RAD)
     }
 
     /// The tabulated build-up's Mach terms at `c`, when the model is one and `c` is inside
