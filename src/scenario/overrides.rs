@@ -437,6 +437,11 @@ struct EditRecord {
 }
 
 /// A file's original text, its edited text and the edits between them.
+/// What applying one override to one file did: `Ok(None)` edited it, `Ok(Some((name,
+/// rest)))` found the path crossing into the included file `name`, `Err` placed a
+/// diagnostic.
+type Outcome = Result<Option<(String, FieldPath)>, Diagnostic>;
+
 #[derive(Debug, Clone)]
 struct FileEdits {
     original: String,
@@ -453,6 +458,67 @@ impl FileEdits {
         }
     }
 
+    /// Apply every override of `batch` in order (each with its path relative to this file),
+    /// with one outcome each as [`Self::apply`] gives it: in one parse of the text when each
+    /// replaces a one-line value with a plain one ([`Self::apply_at_once`], the same text as
+    /// one by one; a study member's dispersions are such), else one by one.
+    fn apply_all(
+        &mut self,
+        file: &Path,
+        batch: &[(&Override, &FieldPath)],
+        include_keys: bool,
+    ) -> Vec<Outcome> {
+        if let Some(outcomes) = self.apply_at_once(batch, include_keys) {
+            return outcomes;
+        }
+        (batch.iter())
+            .map(|(o, path)| self.apply(file, o, path, include_keys))
+            .collect()
+    }
+
+    /// [`Self::apply_all`] from one tree of the text, when every override either crosses
+    /// into an included file or replaces a one-line scalar with a plain one-line value, and
+    /// no two replace overlapping text: such edits leave the text's structure as it was,
+    /// so applying them from the back of the text to its front gives the text that applying
+    /// them one by one (each on a fresh tree) gives. `None` (nothing applied) otherwise.
+    fn apply_at_once(
+        &mut self,
+        batch: &[(&Override, &FieldPath)],
+        include_keys: bool,
+    ) -> Option<Vec<Outcome>> {
+        let root = tree(&self.edited)?;
+        let mut outcomes = Vec::with_capacity(batch.len());
+        let mut spans = Vec::new();
+        for (o, path) in batch {
+            match walk(&root, path, include_keys) {
+                Walk::Found(node @ Node::Scalar { .. })
+                    if is_plain_value(&o.value)
+                        && !self.edited[node.start()..node.end()].contains('\n') =>
+                {
+                    spans.push((node.start(), node.end(), *o, path));
+                    outcomes.push(Ok(None));
+                }
+                Walk::Include { name, rest } => outcomes.push(Ok(Some((name, rest)))),
+                _ => return None,
+            }
+        }
+        spans.sort_by_key(|&(start, ..)| start);
+        if spans.windows(2).any(|w| w[0].1 > w[1].0) {
+            return None;
+        }
+        for &(start, end, o, path) in spans.iter().rev() {
+            self.edited.replace_range(start..end, &o.value);
+            self.edits.push(EditRecord {
+                start,
+                old_len: end - start,
+                new_len: o.value.len(),
+                origin: o.origin.clone(),
+                path: path.to_string(),
+            });
+        }
+        Some(outcomes)
+    }
+
     /// Apply `o` (its path relative to this file). `Ok(Some(..))`: the path crosses into
     /// an included file. A text that is no longer YAML takes no further edits (the loader
     /// reports it, attributed to the override that broke it).
@@ -462,7 +528,7 @@ impl FileEdits {
         o: &Override,
         path: &FieldPath,
         include_keys: bool,
-    ) -> Result<Option<(String, FieldPath)>, Diagnostic> {
+    ) -> Outcome {
         let Some(root) = tree(&self.edited) else {
             return Ok(None);
         };
@@ -540,6 +606,19 @@ impl FileEdits {
         }
         d
     }
+}
+
+/// Whether `value` is one plain YAML scalar that cannot change the structure around it:
+/// letters, digits, spaces and `.+-/^_%` only, not starting or ending with a space, not
+/// starting with `%` (a YAML indicator) and not starting as a list entry (`- `).
+fn is_plain_value(value: &str) -> bool {
+    let allowed = |c: char| c.is_ascii_alphanumeric() || " .+-/^_%".contains(c);
+    !value.is_empty()
+        && value.trim() == value
+        && value.chars().all(allowed)
+        && !value.starts_with("- ")
+        && !value.starts_with('%')
+        && value != "-"
 }
 
 /// Where and what to insert so that the mapping `map` holds `missing` (keys) = `value`.
@@ -630,19 +709,28 @@ impl Edited {
         let mut own = FileEdits::new(read_text(file)?);
         let mut errors = Vec::new();
         let mut crossing = Vec::new();
-        for o in overrides {
-            match own.apply(file, o, &o.path, true) {
+        let own_batch: Vec<(&Override, &FieldPath)> =
+            overrides.iter().map(|o| (o, &o.path)).collect();
+        for (o, outcome) in overrides.iter().zip(own.apply_all(file, &own_batch, true)) {
+            match outcome {
                 Ok(Some(_)) => crossing.push(o),
                 Ok(None) => {}
                 Err(d) => errors.push(d),
             }
         }
-        // The included files, named as the edited scenario names them.
+        // The included files, named as the edited scenario names them; each file's
+        // overrides in their order.
+        let root = if crossing.is_empty() {
+            None
+        } else {
+            tree(&own.edited)
+        };
+        let mut targets: Vec<(PathBuf, Vec<(&Override, FieldPath)>)> = Vec::new();
         for o in crossing {
-            let Some(root) = tree(&own.edited) else {
+            let Some(root) = &root else {
                 continue;
             };
-            let Walk::Include { name, rest } = walk(&root, &o.path, true) else {
+            let Walk::Include { name, rest } = walk(root, &o.path, true) else {
                 continue;
             };
             let target = file.parent().unwrap_or(Path::new(".")).join(&name);
@@ -655,12 +743,27 @@ impl Edited {
                     Err(_) => continue,
                 }
             }
-            if let Some(fe) = edited.files.get_mut(&target)
-                && let Err(d) = fe.apply(&target, o, &rest, false)
-            {
-                errors.push(d);
+            match targets.iter_mut().find(|(t, _)| *t == target) {
+                Some((_, batch)) => batch.push((o, rest)),
+                None => targets.push((target, vec![(o, rest)])),
             }
         }
+        // Diagnostics in the order of the overrides, as applying them one by one gives.
+        let mut placed = Vec::new();
+        for (target, batch) in &targets {
+            let Some(fe) = edited.files.get_mut(target) else {
+                continue;
+            };
+            let batch: Vec<(&Override, &FieldPath)> = batch.iter().map(|(o, r)| (*o, r)).collect();
+            for ((o, _), outcome) in batch.iter().zip(fe.apply_all(target, &batch, false)) {
+                if let Err(d) = outcome {
+                    let order = overrides.iter().position(|x| std::ptr::eq(x, *o));
+                    placed.push((order, d));
+                }
+            }
+        }
+        placed.sort_by_key(|(order, _)| *order);
+        errors.extend(placed.into_iter().map(|(_, d)| d));
         edited.files.insert(file.to_path_buf(), own);
         if errors.is_empty() {
             Ok(edited)
@@ -779,6 +882,57 @@ mod tests {
         assert!(FieldPath::parse("a[x]").is_err());
         assert!(FieldPath::parse("a[1").is_err());
         assert!(FieldPath::parse("").is_err());
+    }
+
+    /// Plain values applied at once give the text, and the map back to the original text,
+    /// that applying them one by one gives; a value that could change the structure, a
+    /// missing field or two overrides of one field take the one-by-one path.
+    #[test]
+    fn plain_values_at_once_match_one_by_one() {
+        let t = "a: 1 ft   # c\nb:\n  - { x: 2 ft, y: 3 }\n  - z: 4\nc: { d: 5 s, e: [ 1, 2 ] }\nname: \"q\"\n";
+        let overrides = |sets: &[(&str, &str)]| -> Vec<Override> {
+            (sets.iter())
+                .map(|(p, v)| {
+                    Override::new(FieldPath::parse(p).expect("path"), v, format!("set {p}"))
+                        .expect("override")
+                })
+                .collect()
+        };
+        let cases: [&[(&str, &str)]; 5] = [
+            &[
+                ("a", "12.5 m"),
+                ("b[0].y", "-4"),
+                ("c.e[1]", "7"),
+                ("name", "r2"),
+            ],
+            &[("c.d", "3 min"), ("b[1].z", "0.25 %"), ("a", "1e-3 ft")],
+            &[("a", "{ v: 1 }"), ("b[0].x", "2 in")],
+            &[("a", "3 m"), ("a", "4 m")],
+            &[("b[0].w", "9"), ("c.d", "1 s")],
+        ];
+        for (k, sets) in cases.iter().enumerate() {
+            let os = overrides(sets);
+            let batch: Vec<(&Override, &FieldPath)> = os.iter().map(|o| (o, &o.path)).collect();
+            let mut at_once = FileEdits::new(t.to_string());
+            let fast = at_once.apply_at_once(&batch, true).is_some();
+            assert_eq!(fast, k < 2, "case {k}");
+            let mut all = FileEdits::new(t.to_string());
+            let outcomes = all.apply_all(Path::new("t.yaml"), &batch, true);
+            assert!(
+                outcomes.iter().all(|r| matches!(r, Ok(None))),
+                "{outcomes:?}"
+            );
+            let mut one_by_one = FileEdits::new(t.to_string());
+            for (o, p) in &batch {
+                let r = one_by_one.apply(Path::new("t.yaml"), o, p, true);
+                assert!(matches!(r, Ok(None)), "{r:?}");
+            }
+            assert_eq!(all.edited, one_by_one.edited, "case {k}");
+            for p in 0..=all.edited.len() {
+                let (a, b) = (all.original_offset(p), one_by_one.original_offset(p));
+                assert_eq!(a, b, "case {k}, byte {p}");
+            }
+        }
     }
 
     #[test]

@@ -177,7 +177,7 @@ const D: [[f64; 16]; 4] = [
     ],
 ];
 
-/// The last [`LOGGED`] right-hand-side evaluations a system made, as (time, derivative),
+/// The last twelve right-hand-side evaluations a system made, as (time, derivative),
 /// kept in a ring; and, once a step has been accepted and the caller asked for them, that
 /// step's stages 2 to 13 in order.
 #[derive(Debug, Default)]
@@ -206,7 +206,7 @@ impl StageLog {
         ring.count = (ring.count + 1).min(LOGGED);
     }
 
-    /// The last [`LOGGED`] evaluations, oldest first, if there were as many.
+    /// The last twelve evaluations, oldest first, if there were as many.
     pub fn last_stages(&self) -> Option<Stages> {
         let ring = self.ring.borrow();
         if ring.count < LOGGED {

@@ -7,7 +7,7 @@
 //! start: `solver.location`); the thrust law and guidance never change inside a leg, so the
 //! right-hand side is smooth wherever the integrator steps.
 
-mod continuous_extension;
+pub mod continuous_extension;
 pub mod dynamics;
 mod error;
 pub mod events;
