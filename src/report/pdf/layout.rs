@@ -191,6 +191,7 @@ pub fn title_page(pages: &mut Pages<'_>, info: &ReportInfo, outcomes: &[Outcome]
             info.revision.as_deref().unwrap_or("not available")
         ),
         format!("checks: {}", info.tally),
+        numerics(outcomes),
     ];
     lines.push(format!("scenarios run ({}):", outcomes.len()));
     for line in lines {
@@ -199,6 +200,36 @@ pub fn title_page(pages: &mut Pages<'_>, info: &ReportInfo, outcomes: &[Outcome]
     let names: Vec<&str> = outcomes.iter().map(|o| o.scenario.name.as_str()).collect();
     pages.paragraph(&names.join(", "), 10.0);
     pages.new_page();
+}
+
+/// The integration settings the flown scenarios (those with phases) ran with, each distinct
+/// one with how many ran with it, in the order they first appear.
+fn numerics(outcomes: &[Outcome]) -> String {
+    use crate::scenario::{Location, Method};
+    let mut seen: Vec<(String, usize)> = Vec::new();
+    for o in outcomes.iter().filter(|o| !o.scenario.phases.is_empty()) {
+        let s = &o.scenario.solver;
+        let events = match (s.method, s.location) {
+            (Method::Dop853, Location::Interpolant) => {
+                "events located on its continuous extension of order 7"
+            }
+            _ => "events located on exact trial steps",
+        };
+        let text = format!(
+            "{}, rtol {:e}, atol {:e}, {events}",
+            s.method.name(),
+            s.rtol,
+            s.atol
+        );
+        match seen.iter_mut().find(|(t, _)| *t == text) {
+            Some((_, n)) => *n += 1,
+            None => seen.push((text, 1)),
+        }
+    }
+    let parts: Vec<String> = (seen.iter())
+        .map(|(t, n)| format!("{t} ({n} flown)"))
+        .collect();
+    format!("integration: {}", parts.join("; "))
 }
 
 /// The type size and line pitch of a table, pt.
