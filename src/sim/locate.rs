@@ -385,10 +385,11 @@ fn excursions<'e>(
         .filter_map(move |i| Some((i, events[i].excursion(a, b)?)))
 }
 
-/// Shrink the bracket [`a`, `b`] of one event's crossing with exact trial states, starting
-/// from the trial `first`; returns the bracket's after-crossing end and its state. An event
-/// that settles for less ([`EventFunction::settle_within_s`]) stops at the first exact state
-/// past its crossing whose Newton step puts the root no more than that before it.
+/// Shrink the bracket [`a`, `b`] of one event's crossing with trial states (the `stepper`'s:
+/// on the continuous extension or exact), starting from the trial `first`; returns the
+/// bracket's after-crossing end and its state. On exact trial steps an event that settles
+/// for less ([`EventFunction::settle_within_s`]) stops at the first exact state past its
+/// crossing whose Newton step puts the root no more than that before it.
 fn bracket(
     stepper: &mut Stepper<'_>,
     event: &dyn EventFunction,
