@@ -436,12 +436,12 @@ struct EditRecord {
     path: String,
 }
 
-/// A file's original text, its edited text and the edits between them.
 /// What applying one override to one file did: `Ok(None)` edited it, `Ok(Some((name,
 /// rest)))` found the path crossing into the included file `name`, `Err` placed a
 /// diagnostic.
 type Outcome = Result<Option<(String, FieldPath)>, Diagnostic>;
 
+/// A file's original text, its edited text and the edits between them.
 #[derive(Debug, Clone)]
 struct FileEdits {
     original: String,

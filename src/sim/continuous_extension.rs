@@ -225,11 +225,21 @@ pub struct DenseStep {
     h: f64,
     y_a: StateVector,
     f: [StateVector; 7],
-    /// Right-hand-side evaluations the extension took (three).
-    pub evaluations: u64,
+}
+
+/// sum_j k_j (w_j `scale`) over the nonzero weights `w` (zip: as many terms as the shorter).
+fn weighted_sum(k: &[StateVector], w: &[f64], scale: f64) -> StateVector {
+    (k.iter().zip(w))
+        .filter(|(_, wj)| **wj != 0.0)
+        .fold(StateVector::zeros(), |sum, (kj, wj)| {
+            sum + kj * (*wj * scale)
+        })
 }
 
 impl DenseStep {
+    /// Right-hand-side evaluations building the extension takes (stages 14 to 16).
+    pub const EVALUATIONS: u64 = C_EXTRA.len() as u64;
+
     /// The extension of the step (`t_a`, `y_a`, `f_a`) -> (`t_b`, `y_b`) of the system
     /// `rhs` (f(t, y) into its third argument) from the step's logged `stages` (2 to 13;
     /// stage 13 is f at the step's end), or `None` when the stages' times are not those of
@@ -258,9 +268,7 @@ impl DenseStep {
         }
         for (s, (a, c)) in A_EXTRA.iter().zip(C_EXTRA).enumerate() {
             let stage = LOGGED + 1 + s;
-            let dy = (k[..stage].iter().zip(a)).fold(StateVector::zeros(), |sum, (kj, aj)| {
-                if *aj == 0.0 { sum } else { sum + kj * *aj }
-            });
+            let dy = weighted_sum(&k[..stage], a, 1.0);
             rhs(t_a + c * h, &(y_a + dy * h), &mut k[stage]);
         }
         let f_b = k[LOGGED];
@@ -270,20 +278,13 @@ impl DenseStep {
         f[1] = f_a * h - delta;
         f[2] = delta * 2.0 - (f_a + f_b) * h;
         for (fi, d) in f[3..].iter_mut().zip(&D) {
-            *fi = (k.iter().zip(d)).fold(StateVector::zeros(), |sum, (kj, dj)| {
-                if *dj == 0.0 {
-                    sum
-                } else {
-                    sum + kj * (*dj * h)
-                }
-            });
+            *fi = weighted_sum(&k, d, h);
         }
         Some(DenseStep {
             t_a,
             h,
             y_a: *y_a,
             f,
-            evaluations: C_EXTRA.len() as u64,
         })
     }
 

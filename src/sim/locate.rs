@@ -267,7 +267,9 @@ pub fn locate_first(
             dynamics.vector_derivative(t, y, dy);
         };
         stepper.dense = DenseStep::new(&rhs, (pa.t, &pa.y, &fa), (pb.t, &pb.y), stages);
-        stepper.stats.rhs_evaluations += stepper.dense.map_or(0, |d| d.evaluations);
+        if stepper.dense.is_some() {
+            stepper.stats.rhs_evaluations += DenseStep::EVALUATIONS;
+        }
     }
     let hermite = Hermite {
         a: pa,
