@@ -163,3 +163,24 @@ fn sweep_fine_d_jobs(bencher: divan::Bencher, jobs: usize) {
         wingrange::study::run(&study, &options, jobs, reports).map(|r| black_box(r).counts)
     });
 }
+
+/// Loading one member of the Fig. 24 Monte Carlo (its four dispersed values applied to the
+/// scenario, vehicle and propulsion files, then read and built), without flying it: a
+/// study member's cost besides its trajectory (`horizontal_trajectory_a_case_i`). With
+/// `read_once` the files are read and parsed into the overrides' trees once, as a study's
+/// members share them; without, from disk for each member.
+#[divan::bench(sample_count = 50, args = [false, true])]
+fn monte_carlo_fig24_member_load(bencher: divan::Bencher, read_once: bool) {
+    let options = wingrange::scenario::LoadOptions::confined_to_current_dir();
+    let options = if read_once { options.reading_once() } else { options };
+    let file = Path::new("scenarios/thesis/study/monte-carlo-fig24.yaml");
+    let study = wingrange::study::load(file, &options)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .unwrap_or_else(|| panic!("monte-carlo-fig24 has a study block"));
+    let mc = (study.monte_carlo.as_ref()).unwrap_or_else(|| panic!("a Monte Carlo study"));
+    let overrides = mc.overrides(7);
+    bencher.bench_local(|| {
+        wingrange::scenario::overrides::load_with_overrides(file, &options, &overrides)
+            .map(|sc| black_box(sc).phases.len())
+    });
+}

@@ -137,6 +137,8 @@ pub struct Collector<'a> {
     pub prefix: String,
     /// The folder included files must stay in (see `LoadOptions`).
     pub tree: Option<std::path::PathBuf>,
+    /// The files read once (see `LoadOptions`), or `None` to read the disk.
+    pub read_once: Option<std::sync::Arc<super::read_once::ReadOnce>>,
     pub found: Vec<Diagnostic>,
 }
 
@@ -146,8 +148,14 @@ impl<'a> Collector<'a> {
             file,
             prefix: String::new(),
             tree: None,
+            read_once: None,
             found: Vec::new(),
         }
+    }
+
+    /// The text of an included file, from the files read once or from disk.
+    pub fn read_text(&self, file: &Path) -> Result<String, InputError> {
+        super::read_once::text_of(self.read_once.as_deref(), file)
     }
 
     /// Record a problem at `location` (a `Spanned` field's place) for field `path`.

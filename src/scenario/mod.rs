@@ -12,6 +12,7 @@ mod guard;
 mod model;
 pub mod overrides;
 pub mod raw;
+pub mod read_once;
 mod yaml;
 
 pub use build::{

@@ -13,11 +13,13 @@
 //! recorded, so the loader's diagnostics are mapped back to the original file's lines, and
 //! a problem inside an edited value names the override that wrote it.
 
-use crate::scenario::{Diagnostic, InputError, read_text, snippet};
+use crate::scenario::read_once::Source;
+use crate::scenario::{Diagnostic, InputError, LoadOptions, read_text, snippet};
 use serde_saphyr::granit_parser::{Event, Parser, Span, StructureStyle};
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// One step of a field path.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -148,7 +150,7 @@ impl Override {
 
 /// A YAML node with its place in the text (byte offsets).
 #[derive(Debug)]
-enum Node {
+pub(super) enum Node {
     Scalar {
         value: String,
         start: usize,
@@ -227,7 +229,7 @@ impl Offsets {
 }
 
 /// Parse `text` into a tree; `None` if it is not YAML (the loader then says why).
-fn tree(text: &str) -> Option<Node> {
+pub(super) fn tree(text: &str) -> Option<Node> {
     let offsets = Offsets::new(text);
     let mut events = Parser::new_from_str(text).filter_map(|e| e.ok());
     let mut done_header = false;
@@ -447,6 +449,10 @@ struct FileEdits {
     original: String,
     edited: String,
     edits: Vec<EditRecord>,
+    /// The file as read, whose tree is the original text's (parsed once per study).
+    source: Option<Arc<Source>>,
+    /// An edit was applied on its own tree (it may have changed the text's structure).
+    restructured: bool,
 }
 
 impl FileEdits {
@@ -455,7 +461,28 @@ impl FileEdits {
             edited: text.clone(),
             original: text,
             edits: Vec::new(),
+            source: None,
+            restructured: false,
         }
+    }
+
+    /// The edits of the file `source` read, its tree taken from it while unedited.
+    fn of(source: Arc<Source>) -> Result<Self, InputError> {
+        let text = source.text.clone()?;
+        Ok(FileEdits {
+            source: Some(source),
+            ..FileEdits::new(text)
+        })
+    }
+
+    /// The original text's tree, while the structure is still the original's: every edit
+    /// so far replaced a scalar with a plain value ([`Self::apply_at_once`]), and none
+    /// replaced the name of an included file (a path that crosses into one then still
+    /// crosses into the same file).
+    fn original_structure(&self) -> Option<&Node> {
+        let kept = !self.restructured
+            && (self.edits.iter()).all(|e| !INCLUDE_KEYS.contains(&e.path.as_str()));
+        kept.then(|| self.source.as_deref()?.tree())?
     }
 
     /// Apply every override of `batch` in order (each with its path relative to this file),
@@ -486,7 +513,15 @@ impl FileEdits {
         batch: &[(&Override, &FieldPath)],
         include_keys: bool,
     ) -> Option<Vec<Outcome>> {
-        let root = tree(&self.edited)?;
+        let source = self.source.clone();
+        let parsed;
+        let root = match source.as_deref().and_then(Source::tree) {
+            Some(root) if self.edits.is_empty() => root,
+            _ => {
+                parsed = tree(&self.edited)?;
+                &parsed
+            }
+        };
         let mut outcomes = Vec::with_capacity(batch.len());
         let mut spans = Vec::new();
         for (o, path) in batch {
@@ -547,6 +582,7 @@ impl FileEdits {
             }
         };
         self.edited.replace_range(start..end, &text);
+        self.restructured = true;
         self.edits.push(EditRecord {
             start,
             old_len: end - start,
@@ -701,12 +737,16 @@ pub struct Edited {
 impl Edited {
     /// Apply `overrides` to the scenario `file` and to the vehicle and propulsion files it
     /// names (the included file named after the overrides of the scenario's own text).
-    pub fn prepare(file: &Path, overrides: &[Override]) -> Result<Edited, InputError> {
+    pub fn prepare(
+        file: &Path,
+        overrides: &[Override],
+        options: &LoadOptions,
+    ) -> Result<Edited, InputError> {
         let mut edited = Edited::default();
         if overrides.is_empty() {
             return Ok(edited);
         }
-        let mut own = FileEdits::new(read_text(file)?);
+        let mut own = FileEdits::of(options.source(file))?;
         let mut errors = Vec::new();
         let mut crossing = Vec::new();
         let own_batch: Vec<(&Override, &FieldPath)> =
@@ -720,14 +760,18 @@ impl Edited {
         }
         // The included files, named as the edited scenario names them; each file's
         // overrides in their order.
-        let root = if crossing.is_empty() {
-            None
-        } else {
-            tree(&own.edited)
+        let parsed;
+        let root = match own.original_structure() {
+            _ if crossing.is_empty() => None,
+            Some(root) => Some(root),
+            None => {
+                parsed = tree(&own.edited);
+                parsed.as_ref()
+            }
         };
         let mut targets: Vec<(PathBuf, Vec<(&Override, FieldPath)>)> = Vec::new();
         for o in crossing {
-            let Some(root) = &root else {
+            let Some(root) = root else {
                 continue;
             };
             let Walk::Include { name, rest } = walk(root, &o.path, true) else {
@@ -735,9 +779,9 @@ impl Edited {
             };
             let target = file.parent().unwrap_or(Path::new(".")).join(&name);
             if !edited.files.contains_key(&target) {
-                match read_text(&target) {
-                    Ok(text) => {
-                        edited.files.insert(target.clone(), FileEdits::new(text));
+                match FileEdits::of(options.source(&target)) {
+                    Ok(fe) => {
+                        edited.files.insert(target.clone(), fe);
                     }
                     // The loader names a missing include at its place.
                     Err(_) => continue,
@@ -849,10 +893,10 @@ pub fn current_value(file: &Path, path: &FieldPath) -> Result<String, String> {
 /// Load the scenario at `file` with `overrides` applied, validated like the file itself.
 pub fn load_with_overrides(
     file: &Path,
-    options: &crate::scenario::LoadOptions,
+    options: &LoadOptions,
     overrides: &[Override],
 ) -> Result<crate::scenario::Scenario, InputError> {
-    let edited = Edited::prepare(file, overrides)?;
+    let edited = Edited::prepare(file, overrides, options)?;
     let hook = |f: &Path, text: String| edited.text_for(f, text);
     crate::scenario::load_edited(file, options, &hook).map_err(|e| edited.remap(e))
 }

@@ -681,6 +681,8 @@ pub fn run_shard(
     reports: &Path,
     shard: Option<shard::Shard>,
 ) -> std::io::Result<Ran> {
+    // The members share their input files, read from disk once.
+    let options = &options.reading_once();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.max(1))
         .build()

@@ -17,6 +17,7 @@ use super::diagnostic::{Collector, Diagnostic, InputError};
 use super::event_names::predicted_event_names;
 use super::model::{Scenario, Vehicle};
 use super::raw::{self, IncludeOr};
+use super::read_once::{self, ReadOnce, Source};
 use super::yaml;
 use crate::propulsion::ThrustProgram;
 use crate::units::{self};
@@ -28,6 +29,7 @@ use plots::build_plots;
 use propulsion::build_program;
 use serde_saphyr::{Location, Spanned};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use vehicle::build_vehicle;
 
 /// Default guard on a phase's duration, s.
@@ -39,6 +41,9 @@ pub struct LoadOptions {
     /// Included files (vehicles, propulsion, `relative_to` scenarios) must resolve, after
     /// symbolic links, inside this folder; `None` allows any path.
     pub tree: Option<PathBuf>,
+    /// Read each file once and keep its text (a study's members share their inputs);
+    /// `None` reads the disk every time.
+    pub read_once: Option<Arc<ReadOnce>>,
 }
 
 impl LoadOptions {
@@ -48,7 +53,29 @@ impl LoadOptions {
             tree: std::env::current_dir()
                 .ok()
                 .and_then(|d| d.canonicalize().ok()),
+            read_once: None,
         }
+    }
+
+    /// These options, reading each file once from now on (a fresh cache).
+    pub fn reading_once(&self) -> Self {
+        LoadOptions {
+            read_once: Some(Arc::default()),
+            ..self.clone()
+        }
+    }
+
+    /// `file` as these options read it: from the cache, or from disk.
+    pub fn source(&self, file: &Path) -> Arc<Source> {
+        match &self.read_once {
+            Some(files) => files.source(file),
+            None => Arc::new(Source::read(file)),
+        }
+    }
+
+    /// The text of `file`, as [`Self::source`] gives it.
+    pub fn read_text(&self, file: &Path) -> Result<String, InputError> {
+        read_once::text_of(self.read_once.as_deref(), file)
     }
 }
 
@@ -80,7 +107,7 @@ pub fn load_edited(
     options: &LoadOptions,
     edit: Edit<'_>,
 ) -> Result<Scenario, InputError> {
-    let text = edit(file, yaml::read_text(file)?)?;
+    let text = edit(file, options.read_text(file)?)?;
     parse_and_build(file, &text, options, edit)
 }
 
@@ -161,9 +188,8 @@ fn resolve(
 ) -> Option<PathBuf> {
     let dir = from.parent().unwrap_or(Path::new("."));
     let target = dir.join(name);
-    if target.is_file() {
+    if let Some(real) = read_once::real_file(c.read_once.as_deref(), &target) {
         if let Some(tree) = &c.tree {
-            let real = target.canonicalize().unwrap_or_else(|_| target.clone());
             if !real.starts_with(tree) {
                 c.error(
                     Some(at),
@@ -249,7 +275,7 @@ fn include<T: serde::de::DeserializeOwned>(
     let Some(target) = resolve(c, from, &name, field.referenced, path) else {
         return Ok(None);
     };
-    let text = edit(&target, yaml::read_text(&target)?)?;
+    let text = edit(&target, c.read_text(&target)?)?;
     let at = (from, field.referenced);
     let collected =
         yaml::parse_collected::<T>(&target, &text).map_err(|e| included_as(e, path, at, &text))?;
@@ -392,6 +418,7 @@ fn build(
 ) -> Result<Scenario, InputError> {
     let mut c = Collector::new(file);
     c.tree = tree_for(file, options);
+    c.read_once = options.read_once.clone();
     let mut errors = Vec::new();
     let vehicle = included_vehicle(&mut c, file, raw.vehicle, edit, &mut errors);
     let propellant_kg = vehicle.as_ref().map(|v| v.propellant_kg);
