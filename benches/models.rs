@@ -172,7 +172,11 @@ fn sweep_fine_d_jobs(bencher: divan::Bencher, jobs: usize) {
 #[divan::bench(sample_count = 50, args = [false, true])]
 fn monte_carlo_fig24_member_load(bencher: divan::Bencher, read_once: bool) {
     let options = wingrange::scenario::LoadOptions::confined_to_current_dir();
-    let options = if read_once { options.reading_once() } else { options };
+    let options = if read_once {
+        options.reading_once()
+    } else {
+        options
+    };
     let file = Path::new("scenarios/thesis/study/monte-carlo-fig24.yaml");
     let study = wingrange::study::load(file, &options)
         .unwrap_or_else(|e| panic!("{e}"))

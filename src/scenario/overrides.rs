@@ -525,7 +525,7 @@ impl FileEdits {
         let mut outcomes = Vec::with_capacity(batch.len());
         let mut spans = Vec::new();
         for (o, path) in batch {
-            match walk(&root, path, include_keys) {
+            match walk(root, path, include_keys) {
                 Walk::Found(node @ Node::Scalar { .. })
                     if is_plain_value(&o.value)
                         && !self.edited[node.start()..node.end()].contains('\n') =>

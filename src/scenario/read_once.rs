@@ -47,11 +47,7 @@ pub struct ReadOnce {
 }
 
 /// The value of `key` in `map`, computed by `compute` the first time.
-fn memo<V: Clone>(
-    map: &Mutex<BTreeMap<PathBuf, V>>,
-    key: &Path,
-    compute: impl FnOnce() -> V,
-) -> V {
+fn memo<V: Clone>(map: &Mutex<BTreeMap<PathBuf, V>>, key: &Path, compute: impl FnOnce() -> V) -> V {
     let lock = || map.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     if let Some(known) = lock().get(key) {
         return known.clone();
@@ -71,7 +67,11 @@ impl ReadOnce {
 /// not a file; from `files` when given (asked of the disk once), else from disk.
 pub fn real_file(files: Option<&ReadOnce>, target: &Path) -> Option<PathBuf> {
     let ask = || {
-        (target.is_file()).then(|| target.canonicalize().unwrap_or_else(|_| target.to_path_buf()))
+        (target.is_file()).then(|| {
+            target
+                .canonicalize()
+                .unwrap_or_else(|_| target.to_path_buf())
+        })
     };
     match files {
         Some(files) => memo(&files.real_paths, target, ask),
@@ -135,17 +135,26 @@ mod tests {
                 ("vehicle.mass.structure", "4100 lb"),
                 ("propulsion.segments[0].burn_rate", "265 lb/s"),
             ],
-            &[("vehicle.mass.structure", "3900 lb"), ("vehicle.wing.area", "30 ft^2")],
+            &[
+                ("vehicle.mass.structure", "3900 lb"),
+                ("vehicle.wing.area", "30 ft^2"),
+            ],
             &[
                 ("vehicle", "../../vehicles/config-b.yaml"),
                 ("vehicle.mass.structure", "3777 lb"),
             ],
             &[
-                ("phases[2].guidance", "{ max_lift_drag: { max_load_factor: 5 } }"),
+                (
+                    "phases[2].guidance",
+                    "{ max_lift_drag: { max_load_factor: 5 } }",
+                ),
                 ("vehicle.mass.structure", "4200 lb"),
             ],
             &[("vehicle.mass.structure", "12 s")],
-            &[("vehicle.wing.nothing", "1 ft"), ("phases[9].turn_to", "1 deg")],
+            &[
+                ("vehicle.wing.nothing", "1 ft"),
+                ("phases[9].turn_to", "1 deg"),
+            ],
         ];
         for (k, sets) in members.iter().enumerate() {
             let os = overrides(sets);
@@ -153,8 +162,17 @@ mod tests {
             let from_disk = shown(load_with_overrides(file, &disk, &os));
             let read_once = shown(load_with_overrides(file, &once, &os));
             assert_eq!(from_disk, read_once, "member {k}");
-            assert_eq!(from_disk.starts_with("Ok"), k < 4, "member {k}: {from_disk}");
+            assert_eq!(
+                from_disk.starts_with("Ok"),
+                k < 4,
+                "member {k}: {from_disk}"
+            );
         }
+        // The renamed vehicle takes the override of its field, not the file it replaced.
+        let renamed = load_with_overrides(file, &once, &overrides(members[2])).expect("loads");
+        let vehicle = renamed.vehicle;
+        assert!(vehicle.name.contains('B'), "{}", vehicle.name);
+        assert!((vehicle.structure_kg - 3777.0 * 0.45359237).abs() < 1e-9);
     }
 
     #[test]

@@ -189,22 +189,22 @@ fn resolve(
     let dir = from.parent().unwrap_or(Path::new("."));
     let target = dir.join(name);
     if let Some(real) = read_once::real_file(c.read_once.as_deref(), &target) {
-        if let Some(tree) = &c.tree {
-            if !real.starts_with(tree) {
-                c.error(
-                    Some(at),
-                    path,
-                    format!(
-                        "'{}' is outside the scenario tree {} (the folder wingrange runs in, \
-                         or the scenario file's own folder when it lies outside that): \
-                         included files must stay inside it unless you pass \
-                         --allow-outside-tree",
-                        real.display(),
-                        tree.display()
-                    ),
-                );
-                return None;
-            }
+        if let Some(tree) = &c.tree
+            && !real.starts_with(tree)
+        {
+            c.error(
+                Some(at),
+                path,
+                format!(
+                    "'{}' is outside the scenario tree {} (the folder wingrange runs in, \
+                     or the scenario file's own folder when it lies outside that): \
+                     included files must stay inside it unless you pass \
+                     --allow-outside-tree",
+                    real.display(),
+                    tree.display()
+                ),
+            );
+            return None;
         }
         Some(target)
     } else {
