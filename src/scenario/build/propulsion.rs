@@ -41,7 +41,13 @@ pub(super) fn build_program(
             over_burn(&mut c, &s, &path, (burnt, total, propellant));
         }
         let law = build_law(&mut c, &s.thrust, &path, s.burn_rate.referenced);
-        let duration = if rate > 0.0 { propellant / rate } else { 0.0 };
+        // A written duration is the segment's length as written: `propellant / rate` need not
+        // give it back (10 s x r / r can be 10 s - 2e-15 s, a hair from a phase's 10 s end).
+        let duration = match &s.duration {
+            _ if rate <= 0.0 => 0.0,
+            Some(d) => d.value.si,
+            None => propellant / rate,
+        };
         segments.push(Segment {
             name: s.name.value,
             burn_rate_kg_s: rate,

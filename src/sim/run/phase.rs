@@ -17,6 +17,13 @@ use crate::sim::integrate::Leg;
 use crate::sim::record::{PhaseEnd, PhaseRecord, Sample};
 use crate::sim::watch::{Role, watch_list};
 
+/// Known times closer than this to the flight's time `t_s`, s, are reached at it: 64
+/// rounding errors of `t_s` (of 1 s below it), far below any step the integrator can take
+/// (ode_solvers refuses steps under 10 rounding errors of the time).
+fn coincident_s(t_s: f64) -> f64 {
+    64.0 * f64::EPSILON * t_s.abs().max(1.0)
+}
+
 /// Where the phase being flown is: the state between legs.
 struct PhaseFlight {
     t: f64,
@@ -92,6 +99,14 @@ impl Runner<'_> {
         let phase = &self.sc.phases[k];
         let dynamics = self.leg_dynamics(flight.mode, (flight.t, &flight.y));
         let (t_stop, timed) = next_timed_stop(self.engine, phase, start, flight.t);
+        if t_stop - flight.t <= coincident_s(flight.t) {
+            // Two known times a few rounding errors apart (a segment's end summed from
+            // durations, a phase's end from its start): no step fits between them, so the
+            // later is reached where the flight is.
+            let sample = Sample::observe(t_stop, k, &flight.y, &dynamics);
+            flight.t = t_stop;
+            return self.timed_end(k, timed, &dynamics, (sample, &flight.y));
+        }
         let switches = match flight.pitching {
             Some((pitch_over, turn)) => pitch_over::switches(&pitch_over, turn, flight.mode),
             None => guidance::switches(&phase.guidance, flight.mode),
