@@ -118,12 +118,41 @@ fn parse_once<T: DeserializeOwned>(text: &str) -> Result<T, Failure> {
                 e.into_inner()
             })
         });
-    parsed.map_err(|e| Failure {
-        location: e.location(),
-        path: field_path,
-        message: message_of(&e),
+    parsed.map_err(|e| {
+        let message = with_example(&field_path, message_of(&e));
+        Failure {
+            location: e.location(),
+            path: field_path,
+            message,
+        }
     })
 }
+
+/// `message` with the form the field takes, where a map was expected and the field's name
+/// alone does not say which: an end condition on a crossing (`until: [ { altitude: 40 km } ]`
+/// reads naturally, but the condition is a map).
+fn with_example(path: &str, message: String) -> String {
+    let crossing = path.rsplit_once('.').and_then(|(head, key)| {
+        let unit = match key {
+            "altitude" => "40 km",
+            "mach" => "2",
+            "velocity" => "1500 m/s",
+            _ => return None,
+        };
+        let in_until = head.ends_with(']') && head.rsplit('.').next()?.starts_with("until[");
+        in_until.then(|| format!("{{ {key}: {{ crosses: {unit} }} }}"))
+    });
+    match crossing {
+        Some(example) if message == MAP_EXPECTED => format!(
+            "{message}: a crossing ends the phase, written `{example}` with an optional \
+             `direction: rising | falling | either`"
+        ),
+        _ => message,
+    }
+}
+
+/// The message for a value where a map was expected.
+const MAP_EXPECTED: &str = "expected a map of `key: value` entries here";
 
 /// Values (lists, maps, scalars) and parser events a file may hold: enough for the densest
 /// file within [`MAX_FILE_BYTES`] (`[1,1,1,...]` is a value per two bytes), so the limits
@@ -192,7 +221,7 @@ fn message_of(e: &serde_saphyr::Error) -> String {
         return "expected a list here, e.g. [ ... ] or lines starting with '- '".into();
     }
     if message == "expected mapping start" {
-        return "expected a map of `key: value` entries here".into();
+        return MAP_EXPECTED.into();
     }
     if message == "invalid floating point" {
         return "expected a number here".into();
