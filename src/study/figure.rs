@@ -87,7 +87,7 @@ pub fn sweep_chart(study: &Study, csv_file: &Path) -> std::io::Result<Option<Cha
         };
         chart = chart.line(name, points);
         if let Some((x, y)) = best {
-            chart = chart.mark(x, y, "", MarkKind::Computed);
+            chart = chart.mark(x, y, "", MarkKind::GridBest);
         }
         if let Some(o) = optimum {
             chart = chart.mark(o.x, o.y, "", MarkKind::Optimum);

@@ -76,6 +76,8 @@ pub enum MarkKind {
     Reference,
     /// wingrange's value for it (filled circle).
     Computed,
+    /// A sweep line's best point on its grid (filled circle, as [`MarkKind::Computed`]).
+    GridBest,
     /// The optimiser's best point (black diamond), off the grid a sweep's line is drawn on.
     Optimum,
     /// An event of a run (small black square).

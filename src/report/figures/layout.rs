@@ -55,6 +55,7 @@ pub fn bands<'a, DB: DrawingBackend>(
     let kinds = [
         (MarkKind::Reference, "thesis value"),
         (MarkKind::Computed, "wingrange value"),
+        (MarkKind::GridBest, "best on the grid"),
         (MarkKind::Optimum, "optimiser's optimum"),
         (MarkKind::Event, "event"),
     ];

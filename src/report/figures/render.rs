@@ -171,7 +171,7 @@ pub fn draw_mark_symbol<DB: DrawingBackend>(
         MarkKind::Reference => area
             .draw(&Circle::new(at, 7, BLACK.stroke_width(2)))
             .map_err(err),
-        MarkKind::Computed => area
+        MarkKind::Computed | MarkKind::GridBest => area
             .draw(&Circle::new(at, 5, RGBColor(200, 0, 0).filled()))
             .map_err(err),
         MarkKind::Optimum => area
