@@ -5,6 +5,8 @@
 /// Pixel size of every figure.
 pub const WIDTH: u32 = 1000;
 pub const HEIGHT: u32 = 720;
+/// Distinct line colours before they repeat (the renderer's palette).
+pub const COLOURS: usize = 9;
 
 /// An axis: its label (with unit) and, optionally, a fixed range.
 #[derive(Debug, Clone, PartialEq)]
@@ -138,13 +140,19 @@ impl Chart {
         }
     }
 
-    /// Add a solid series in the next colour.
+    /// Add a series in the next colour: solid through the palette's [`COLOURS`], then dashed
+    /// through them again, and so on (a sweep of more lines than colours stays readable).
     pub fn line(mut self, label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
         let color = self.series.len();
+        let line = if (color / COLOURS).is_multiple_of(2) {
+            Line::Solid
+        } else {
+            Line::Dashed
+        };
         self.series.push(Series {
             label: label.into(),
             points,
-            line: Line::Solid,
+            line,
             side: Side::Left,
             color,
         });

@@ -1,7 +1,7 @@
 //! Drawing a [`Chart`] with plotters, on any backend: title band, plot with grid and axis
 //! labels, legend band under the plot (so it never covers data), caption band at the bottom.
 
-use super::chart::{Chart, HEIGHT, Line, MarkKind, Side, WIDTH};
+use super::chart::{COLOURS, Chart, HEIGHT, Line, MarkKind, Side, WIDTH};
 use super::font::{self, FAMILY};
 use super::layout::{self, Bands};
 use plotters::coord::Shift;
@@ -9,7 +9,7 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 /// Line colours, by series colour index (cycled).
-const PALETTE: [RGBColor; 9] = [
+const PALETTE: [RGBColor; COLOURS] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
