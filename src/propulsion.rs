@@ -77,11 +77,12 @@ pub struct ThrustProgram {
 }
 
 impl ThrustProgram {
-    /// Index of the segment burning at time `t_s` (the one whose `[start, end)` holds it).
-    pub fn segment_index_at(&self, t_s: f64) -> Option<usize> {
-        self.segments
-            .iter()
-            .position(|s| t_s >= s.start_s && t_s < s.end_s)
+    /// Index of the segment burning at time `t_s` since launch, the program started at
+    /// `start_s` (the segment whose `[start_s + start, start_s + end)` holds it). Compared
+    /// in time since launch, the very sums a flight stops at: at a segment's end the next one
+    /// burns, even where `(start_s + end) - start_s` rounds below `end`.
+    pub fn segment_index_at(&self, start_s: f64, t_s: f64) -> Option<usize> {
+        (self.segments.iter()).position(|s| t_s >= start_s + s.start_s && t_s < start_s + s.end_s)
     }
 
     /// Time of vehicle burnout (the last segment's end), s.
@@ -163,9 +164,9 @@ mod tests {
             name: "p".into(),
             segments: vec![seg("boost", 0.0, 10.0), seg("cruise", 10.0, 88.75)],
         };
-        assert_eq!(p.segment_index_at(0.0), Some(0));
-        assert_eq!(p.segment_index_at(10.0), Some(1));
-        assert_eq!(p.segment_index_at(88.75), None);
+        assert_eq!(p.segment_index_at(0.0, 0.0), Some(0));
+        assert_eq!(p.segment_index_at(0.0, 10.0), Some(1));
+        assert_eq!(p.segment_index_at(0.0, 88.75), None);
         assert_eq!(p.burnout_s(), 88.75);
         assert_eq!(p.propellant_kg(), 88.75);
     }

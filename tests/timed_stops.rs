@@ -69,3 +69,43 @@ record:
     assert_eq!(segment_end.state.altitude_m, phase_end.state.altitude_m);
     assert!(event(&t, "burnout").time_s > 30.0);
 }
+
+/// A phase begun at a segment's end summed from durations (0.1 s + 0.2 s) with a schedule in
+/// time since the phase began: its node at 0.1 s is reached at 0.30000000000000004 s + 0.1 s
+/// = 0.4 s, where 0.4 s - 0.30000000000000004 s rounds below 0.1 s. Nodes and segment ends
+/// are compared in time since launch, the sums a leg stops at, so the flight goes on to the
+/// next node instead of finding the same one again (a leg of no length: a step-size
+/// underflow before).
+#[test]
+fn a_schedule_node_reached_in_a_phase_begun_at_a_summed_time_is_passed() {
+    let nozzle = "thrust: { nozzle: { velocity_thrust: 58000 lbf, exit_pressure: 6.3 psi, \
+                  exit_area: 700 in^2 } }";
+    let sc = scenario(&format!(
+        "vehicle: ../scenarios/vehicles/config-a.yaml
+propulsion:
+  segments:
+    - {{ name: a, burn_rate: 262.5 lb/s, duration: 0.1 s, {nozzle} }}
+    - {{ name: b, burn_rate: 262.5 lb/s, duration: 0.2 s, {nozzle} }}
+    - {{ name: c, burn_rate: 262.5 lb/s, {nozzle} }}
+atmosphere: us1976
+phases:
+  - {{ name: one, guidance: vertical, until: [ segment_burnout ] }}
+  - {{ name: two, guidance: vertical, until: [ segment_burnout ] }}
+  - name: three
+    turn_to: 80 deg
+    guidance: {{ incidence_schedule: {{ elapsed: [0 s, 0.1 s, 0.2 s, 2 s], incidence: [0 deg, 1 deg, 2 deg, 0 deg] }} }}
+    until: [ {{ elapsed: 5 s }} ]
+record:
+  - {{ quantity: altitude, at: three.end, unit: m }}
+"
+    ));
+    let start = sc.program.segments[1].end_s;
+    assert!(
+        (start + 0.1) - start < 0.1,
+        "the rounding this test is about"
+    );
+    let t = fly(&sc);
+    let end = event(&t, "three.end");
+    assert_eq!(end.time_s, start + 5.0);
+    assert!(end.state.altitude_m > 0.0);
+}

@@ -20,11 +20,14 @@
 
 use crate::scenario::{Schedule, ScheduleAxis};
 
-/// The nodes of `schedule` still ahead of `elapsed_s` (time schedules only), s since the
-/// phase began: the times a leg should stop at.
-pub fn next_node_s(schedule: &Schedule, elapsed_s: f64) -> Option<f64> {
+/// The time since launch of the first node of `schedule` (time schedules only) after `t_s`,
+/// in a phase begun at `phase_start_s`: the time a leg should stop at. Compared in time
+/// since launch, the sum the leg stops at, so a leg stopped on a node finds the next one.
+pub fn next_node_s(schedule: &Schedule, phase_start_s: f64, t_s: f64) -> Option<f64> {
     match schedule.axis {
-        ScheduleAxis::Elapsed => schedule.at.iter().copied().find(|&t| t > elapsed_s),
+        ScheduleAxis::Elapsed => (schedule.at.iter())
+            .map(|&node| phase_start_s + node)
+            .find(|&at| at > t_s),
         ScheduleAxis::Mach => None,
     }
 }

@@ -79,9 +79,10 @@ struct Engine<'a> {
 }
 
 impl<'a> Engine<'a> {
-    /// The segment burning at time `t` since launch.
+    /// The segment burning at time `t` since launch (at a segment's end, as
+    /// [`next_timed_stop`] sums it, the next one).
     fn segment_at(&self, t: f64) -> Option<&'a Segment> {
-        let i = self.program.segment_index_at(t - self.start_s)?;
+        let i = self.program.segment_index_at(self.start_s, t)?;
         Some(&self.program.segments[i])
     }
 }
@@ -108,9 +109,9 @@ fn next_timed_stop(
     if let Some(node) = phase
         .guidance
         .schedule()
-        .and_then(|s| schedule::next_node_s(s, t - phase_start))
+        .and_then(|s| schedule::next_node_s(s, phase_start, t))
     {
-        t_stop = t_stop.min(phase_start + node);
+        t_stop = t_stop.min(node);
     }
     if let Some(end) = segment_end {
         t_stop = t_stop.min(end);

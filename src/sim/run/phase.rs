@@ -33,6 +33,8 @@ struct PhaseFlight {
     pitching: Option<PitchingOver>,
     /// The next leg's first trial step: the last free step of the previous leg.
     step_hint: Option<f64>,
+    /// The known time last reached without a leg: the same one again means no progress.
+    reached_without_leg: Option<f64>,
     log: PhaseLog,
 }
 
@@ -84,6 +86,7 @@ impl Runner<'_> {
             mode,
             pitching,
             step_hint: None,
+            reached_without_leg: None,
             log: PhaseLog::default(),
         })
     }
@@ -102,7 +105,20 @@ impl Runner<'_> {
         if t_stop - flight.t <= coincident_s(flight.t) {
             // Two known times a few rounding errors apart (a segment's end summed from
             // durations, a phase's end from its start): no step fits between them, so the
-            // later is reached where the flight is.
+            // later is reached where the flight is. Reaching it moves the flight on (the next
+            // segment, node or phase); the same time twice would be a loop.
+            if flight.reached_without_leg == Some(t_stop) {
+                return Err(self.fail(
+                    &phase.name,
+                    t_stop,
+                    self.scaling.to_state(&flight.y),
+                    "the flight reached the same known time twice without moving on (a \
+                     segment's end, a schedule node or a phase end): please report this \
+                     scenario"
+                        .into(),
+                ));
+            }
+            flight.reached_without_leg = Some(t_stop);
             let sample = Sample::observe(t_stop, k, &flight.y, &dynamics);
             flight.t = t_stop;
             return self.timed_end(k, timed, &dynamics, (sample, &flight.y));
