@@ -37,27 +37,37 @@ fn a_written_duration_is_kept_exactly_at_any_burn_rate() {
     }
 }
 
+/// The `propulsion:` and `atmosphere:` lines of the tests' scenarios: segments of 0.1 s,
+/// 0.2 s and the rest at Case I's burn rate and nozzle, the second ending at 0.1 s + 0.2 s =
+/// 0.30000000000000004 s.
+fn summed_segments() -> String {
+    let nozzle = "thrust: { nozzle: { velocity_thrust: 58000 lbf, exit_pressure: 6.3 psi, \
+                  exit_area: 700 in^2 } }";
+    format!(
+        "propulsion:
+  segments:
+    - {{ name: a, burn_rate: 262.5 lb/s, duration: 0.1 s, {nozzle} }}
+    - {{ name: b, burn_rate: 262.5 lb/s, duration: 0.2 s, {nozzle} }}
+    - {{ name: c, burn_rate: 262.5 lb/s, {nozzle} }}
+atmosphere: us1976"
+    )
+}
+
 /// A segment's end summed from durations (0.1 s + 0.2 s = 0.30000000000000004 s) a rounding
 /// error after a phase's end (0.3 s): the next phase reaches the segment's end where it
 /// starts, instead of failing on a leg no step fits in.
 #[test]
 fn a_segment_end_a_rounding_error_after_a_phase_end_is_reached_where_the_flight_is() {
-    let nozzle = "thrust: { nozzle: { velocity_thrust: 58000 lbf, exit_pressure: 6.3 psi, \
-                  exit_area: 700 in^2 } }";
     let sc = scenario(&format!(
         "vehicle: ../scenarios/vehicles/config-d.yaml
-propulsion:
-  segments:
-    - {{ name: a, burn_rate: 262.5 lb/s, duration: 0.1 s, {nozzle} }}
-    - {{ name: b, burn_rate: 262.5 lb/s, duration: 0.2 s, {nozzle} }}
-    - {{ name: c, burn_rate: 262.5 lb/s, {nozzle} }}
-atmosphere: us1976
+{}
 phases:
   - {{ name: one, guidance: vertical, until: [ {{ time: 0.3 s }} ] }}
   - {{ name: two, guidance: vertical, until: [ burnout ] }}
 record:
   - {{ quantity: altitude, at: burnout, unit: m }}
-"
+",
+        summed_segments()
     ));
     assert_eq!(sc.program.segments[1].end_s, 0.1 + 0.2);
     assert!(sc.program.segments[1].end_s > 0.3);
@@ -78,16 +88,9 @@ record:
 /// underflow before).
 #[test]
 fn a_schedule_node_reached_in_a_phase_begun_at_a_summed_time_is_passed() {
-    let nozzle = "thrust: { nozzle: { velocity_thrust: 58000 lbf, exit_pressure: 6.3 psi, \
-                  exit_area: 700 in^2 } }";
     let sc = scenario(&format!(
         "vehicle: ../scenarios/vehicles/config-a.yaml
-propulsion:
-  segments:
-    - {{ name: a, burn_rate: 262.5 lb/s, duration: 0.1 s, {nozzle} }}
-    - {{ name: b, burn_rate: 262.5 lb/s, duration: 0.2 s, {nozzle} }}
-    - {{ name: c, burn_rate: 262.5 lb/s, {nozzle} }}
-atmosphere: us1976
+{}
 phases:
   - {{ name: one, guidance: vertical, until: [ segment_burnout ] }}
   - {{ name: two, guidance: vertical, until: [ segment_burnout ] }}
@@ -97,7 +100,8 @@ phases:
     until: [ {{ elapsed: 5 s }} ]
 record:
   - {{ quantity: altitude, at: three.end, unit: m }}
-"
+",
+        summed_segments()
     ));
     let start = sc.program.segments[1].end_s;
     assert!(
