@@ -2,9 +2,10 @@
 //!
 //! Without it every member of a study read its scenario, vehicle and propulsion files from
 //! disk again, and parsed each into the overrides' tree of nodes, before the overrides
-//! edited the texts: about two thirds of a member's load (the Fig. 24 Monte Carlo, divan
-//! `monte_carlo_fig24_member_load`). Reading once also gives every member the same texts,
-//! however the files change on disk while the study runs.
+//! edited the texts, and resolved each included file's path on disk: 0.29 ms of a 0.70 ms
+//! member load in the Fig. 24 Monte Carlo (divan `monte_carlo_fig24_member_load`). Reading
+//! once also gives every member the same texts, however the files change on disk while the
+//! study runs.
 
 use super::overrides::{Node, tree};
 use super::{InputError, read_text};
