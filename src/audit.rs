@@ -159,7 +159,7 @@ fn aerodynamic(q: &ModelQuantity, sc: &Scenario) -> Result<f64, String> {
             AeroModel::BuildUp(b) => b
                 .alpha_for_max_lift_to_drag(&FlightCondition::sea_level(at.mach, 0.0))
                 .ok_or("no maximum L/D at this Mach number")?,
-            AeroModel::Tables { .. } => return Err("needs the build-up aerodynamics".into()),
+            AeroModel::Tables(_) => return Err("needs the build-up aerodynamics".into()),
         },
         MaxLiftDragIncidence(at) => match &v.aerodynamics.model {
             AeroModel::BuildUp(b) => {
@@ -177,7 +177,7 @@ fn aerodynamic(q: &ModelQuantity, sc: &Scenario) -> Result<f64, String> {
                 }
                 (cd0 / per_rad2).sqrt()
             }
-            AeroModel::Tables { .. } => return Err("needs the build-up aerodynamics".into()),
+            AeroModel::Tables(_) => return Err("needs the build-up aerodynamics".into()),
         },
         AlphaMaxImpliedZeroLiftDrag(at) => {
             let g = geometry(sc)?;

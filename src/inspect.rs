@@ -183,7 +183,7 @@ pub fn thrust(program: &ThrustProgram, model: AtmosphereModel, altitudes_m: &[f6
 pub fn build_up(aero: &Aerodynamics) -> Result<&BuildUp, String> {
     match &aero.model {
         AeroModel::BuildUp(b) => Ok(b),
-        AeroModel::Tables { .. } => Err("this needs a vehicle with `build_up` aerodynamics".into()),
+        AeroModel::Tables(_) => Err("this needs a vehicle with `build_up` aerodynamics".into()),
     }
 }
 
@@ -193,7 +193,7 @@ pub fn reference_area_note(aero: &Aerodynamics) -> String {
     let area = significant(aero.reference_area_m2, 6);
     match &aero.model {
         AeroModel::BuildUp(_) => format!("coefficients on the reference area d^2 = {area} m^2"),
-        AeroModel::Tables { .. } => format!(
+        AeroModel::Tables(_) => format!(
             "coefficients on the reference area {area} m^2 (the vehicle's `reference_area`)"
         ),
     }
@@ -204,7 +204,7 @@ pub fn reference_area_note(aero: &Aerodynamics) -> String {
 pub fn drag_of(aero: &Aerodynamics, machs: &[f64], alpha_rad: f64) -> Series {
     match &aero.model {
         AeroModel::BuildUp(b) => drag(b, machs, alpha_rad),
-        AeroModel::Tables { .. } => table_drag(aero, machs, alpha_rad),
+        AeroModel::Tables(_) => table_drag(aero, machs, alpha_rad),
     }
 }
 
@@ -212,7 +212,7 @@ pub fn drag_of(aero: &Aerodynamics, machs: &[f64], alpha_rad: f64) -> Series {
 pub fn lift_of(aero: &Aerodynamics, machs: &[f64], alphas_deg: &[f64]) -> Series {
     match &aero.model {
         AeroModel::BuildUp(b) => lift(b, machs, alphas_deg),
-        AeroModel::Tables { .. } => table_lift(aero, machs, alphas_deg),
+        AeroModel::Tables(_) => table_lift(aero, machs, alphas_deg),
     }
 }
 

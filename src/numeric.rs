@@ -25,9 +25,33 @@ pub fn bracket(grid: &[f64], x: f64) -> (usize, f64) {
     if x >= grid[n - 1] {
         return (n - 2, 1.0);
     }
-    let right = grid.partition_point(|&g| g <= x);
-    let i = right - 1;
+    let i = cell_of(grid, x);
     (i, (x - grid[i]) / (grid[i + 1] - grid[i]))
+}
+
+/// The cell of `grid` (strictly increasing, at least two nodes) that holds `x`, with
+/// `grid[0] < x < grid[n - 1]`: the index `i` with `grid[i] <= x < grid[i + 1]`, as a
+/// binary search gives it. The search starts where `x` would fall on an evenly spaced grid
+/// and steps a cell either way (interpolation search): on the evenly spaced grids tables
+/// and schedules are mostly written on, one or two comparisons find it; otherwise the
+/// binary search does.
+pub fn cell_of(grid: &[f64], x: f64) -> usize {
+    let last = grid.len() - 1;
+    let guess = ((x - grid[0]) / (grid[last] - grid[0]) * last as f64) as usize;
+    let mut i = guess.min(last - 1);
+    for _ in 0..2 {
+        if grid[i] > x {
+            i -= 1;
+        } else if grid[i + 1] <= x {
+            i += 1;
+        } else {
+            return i;
+        }
+    }
+    if grid[i] <= x && x < grid[i + 1] {
+        return i;
+    }
+    grid.partition_point(|&g| g <= x) - 1
 }
 
 /// Piecewise-linear interpolation of `values` over `grid` at `x`, the end values held
@@ -72,4 +96,27 @@ pub fn illinois(
         }
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The interpolation search finds the binary search's cell on even, uneven and
+    /// clustered grids, on nodes and between them.
+    #[test]
+    fn cell_of_is_the_binary_search_cell() {
+        let even: Vec<f64> = (0..=500).map(|i| f64::from(i) * 0.02).collect();
+        let uneven: Vec<f64> = (0..40).map(|i| f64::from(i).powi(3) * 1e-3).collect();
+        let clustered = [0.0, 1e-6, 2e-6, 0.5, 0.9, 0.95, 0.99, 10.0];
+        for grid in [&even[..], &uneven[..], &clustered[..], &[0.0, 1.0][..]] {
+            let (lo, hi) = (grid[0], grid[grid.len() - 1]);
+            let nodes = grid[1..grid.len() - 1].iter().copied();
+            let between = (1..4000).map(|k| lo + (hi - lo) * f64::from(k) / 4000.0);
+            for x in nodes.chain(between).filter(|&x| x > lo && x < hi) {
+                let binary = grid.partition_point(|&g| g <= x) - 1;
+                assert_eq!(cell_of(grid, x), binary, "x = {x}");
+            }
+        }
+    }
 }

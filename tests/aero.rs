@@ -19,7 +19,7 @@ fn vehicle(config: char) -> Vehicle {
 fn build_up(v: &Vehicle) -> &BuildUp {
     match &v.aerodynamics.model {
         AeroModel::BuildUp(b) => b,
-        AeroModel::Tables { .. } => panic!("{} uses tables", v.name),
+        AeroModel::Tables(_) => panic!("{} uses tables", v.name),
     }
 }
 

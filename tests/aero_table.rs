@@ -20,7 +20,7 @@ fn geometry(config: char) -> wingrange::geometry::Geometry {
     let v = load_vehicle(Path::new(&file)).unwrap_or_else(|e| panic!("{e}"));
     match &v.aerodynamics.model {
         AeroModel::BuildUp(b) => b.geometry,
-        AeroModel::Tables { .. } => panic!("{file} uses tables"),
+        AeroModel::Tables(_) => panic!("{file} uses tables"),
     }
 }
 

@@ -105,3 +105,48 @@ fn the_glide_goes_to_alpha_max_at_the_bridge_end() {
         );
     }
 }
+
+/// Configuration D's masses and Case III's thrust with a drag table on nodes 0.5 in Mach
+/// apart (the build-up's C_D, rounded): flown vertically to apogee at tolerance `tol`.
+fn table_drag_vertical(tol: f64) -> wingrange::sim::Trajectory {
+    let yaml = format!(
+        "name: table-drag
+vehicle:
+  name: D from a drag table
+  body: {{ length: 35 ft, diameter: 2.5 ft }}
+  mass: {{ payload: 500 lb, structure: 3800 lb, propellant: 10500 lb }}
+  aerodynamics:
+    reference_area: 0.580644 m^2
+    drag:
+      mach: [0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 6, 8, 10]
+      values: [0.211, 0.236, 0.593, 0.530, 0.415, 0.350, 0.307, 0.280, 0.257, 0.239,
+               0.225, 0.203, 0.179, 0.166]
+propulsion: ../scenarios/propulsion/case-iii.yaml
+atmosphere: us1976
+earth: {{ shape: flat, gravity: constant }}
+solver: {{ rtol: {tol:e}, atol: {tol:e} }}
+phases:
+  - {{ name: powered, guidance: vertical, until: [ burnout ] }}
+  - {{ name: coast, guidance: vertical, until: [ apogee ] }}
+"
+    );
+    fly(&common::scenario(&yaml))
+}
+
+/// A flight on a declared table flies one cell of it at a time (its nodes are joins): the
+/// apogee altitude at rtol = atol = 1e-9 and 1e-10 lies within 1e-4 m of its value at 1e-12,
+/// and few steps are rejected (1.3e-5 m measured; stepping across the nodes, the apogee was
+/// 3.3e-2 m away at 1e-9 and 2.4e-3 m at 1e-10).
+#[test]
+fn a_flight_on_a_table_converges_with_the_tolerance() {
+    let apogee = |tol: f64| {
+        let t = table_drag_vertical(tol);
+        common::event(&t, "apogee").state.altitude_m
+    };
+    let reference = apogee(1e-12);
+    for tol in [1e-9, 1e-10] {
+        let h = apogee(tol);
+        assert!((h - reference).abs() < 1e-4, "{tol}: {h} vs {reference}");
+    }
+    common::assert_few_rejected_steps(&table_drag_vertical(1e-10));
+}

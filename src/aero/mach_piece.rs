@@ -18,7 +18,8 @@
 //! model's.
 
 /// How far inside a piece the Mach number that picks the joins' branches is held, when the
-/// flight's own Mach number lies past the piece's ends (the pieces are at least 0.05 wide).
+/// flight's own Mach number lies past the piece's ends (the build-up's pieces are at least
+/// 0.05 wide, a table's at least 1e-6).
 const INSIDE: f64 = 1e-9;
 
 /// A Mach number this close to a join (relative) lies on it ([`MachPiece::at`]): a located
@@ -46,7 +47,9 @@ impl MachPiece {
     /// when `rising()` (asked only then), below it otherwise. (A leg that starts on an end
     /// of its piece and departs outwards would not see that end crossed.)
     pub fn at(joins: &[f64], mach: f64, rising: impl FnOnce() -> bool) -> MachPiece {
-        let on = joins
+        // Only the joins either side of `mach` can be within ON_JOIN of it.
+        let above = joins.partition_point(|&j| j <= mach);
+        let on = joins[above.saturating_sub(1)..joins.len().min(above + 1)]
             .iter()
             .find(|&&j| (mach - j).abs() <= ON_JOIN * j.abs());
         let k = match on {

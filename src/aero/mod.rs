@@ -17,7 +17,7 @@ mod table;
 pub use buildup::{BuildUp, Evaluation, FlightCondition};
 pub use buildup_table::BuildUpTable;
 pub use mach_piece::MachPiece;
-pub use table::CoefficientTable;
+pub use table::{CoefficientTable, DeclaredTables};
 
 /// How closely [`Aerodynamics::incidence_for_lift`] solves for the incidence, rad.
 pub const INCIDENCE_TOLERANCE_RAD: f64 = 1e-13;
@@ -26,10 +26,8 @@ pub const INCIDENCE_TOLERANCE_RAD: f64 = 1e-13;
 #[derive(Debug, Clone)]
 pub enum AeroModel {
     /// Declared tables: C_D(M) or C_D(M, alpha_w); C_L(M, alpha_w). `None`: no drag / lift.
-    Tables {
-        drag: Option<CoefficientTable>,
-        lift: Option<CoefficientTable>,
-    },
+    /// Made by [`AeroModel::tables`].
+    Tables(Box<DeclaredTables>),
     /// The thesis's build-up from the geometry (on d^2).
     BuildUp(Box<BuildUp>),
 }
@@ -42,6 +40,13 @@ pub struct Aerodynamics {
     pub model: AeroModel,
 }
 
+impl AeroModel {
+    /// Declared tables, the pieces of whose Mach range lie between their nodes.
+    pub fn tables(drag: Option<CoefficientTable>, lift: Option<CoefficientTable>) -> Self {
+        AeroModel::Tables(Box::new(DeclaredTables::new(drag, lift)))
+    }
+}
+
 impl Aerodynamics {
     /// Whether the coefficients read the air's kinetic temperature: only Van Driest II
     /// friction does (through Sutherland's viscosity in the Reynolds number). The
@@ -52,21 +57,25 @@ impl Aerodynamics {
     }
 
     /// The Mach numbers at which the coefficients change formula with a jump in their second
-    /// derivative ([`MachPiece`]: a leg flies between two of them); none for tables.
+    /// derivative ([`MachPiece`]: a leg flies between two of them); a table's nodes, where
+    /// its slope jumps.
     pub fn mach_joins(&self) -> &[f64] {
         match &self.model {
             AeroModel::BuildUp(b) => &b.joins,
-            AeroModel::Tables { .. } => &[],
+            AeroModel::Tables(t) => t.joins(),
         }
     }
 
     /// (C_D, C_L) on the reference area at flight condition `c`.
     pub fn coefficients(&self, c: &FlightCondition) -> (f64, f64) {
         match &self.model {
-            AeroModel::Tables { drag, lift } => {
-                let cd = drag.as_ref().map_or(0.0, |t| t.value(c.mach, c.alpha_rad));
-                let cl = lift.as_ref().map_or(0.0, |t| t.value(c.mach, c.alpha_rad));
-                (cd, cl)
+            AeroModel::Tables(t) => {
+                let value =
+                    |t: &CoefficientTable| t.value_in_cell(c.mach, c.branch_mach, c.alpha_rad);
+                (
+                    t.drag.as_ref().map_or(0.0, value),
+                    t.lift.as_ref().map_or(0.0, value),
+                )
             }
             AeroModel::BuildUp(b) => b.coefficients(c),
         }
@@ -76,9 +85,10 @@ impl Aerodynamics {
     /// [`Self::coefficients`], without the drag (the incidence search reads only the lift).
     pub fn lift_coefficient(&self, c: &FlightCondition) -> f64 {
         match &self.model {
-            AeroModel::Tables { lift, .. } => {
-                lift.as_ref().map_or(0.0, |t| t.value(c.mach, c.alpha_rad))
-            }
+            AeroModel::Tables(t) => t
+                .lift
+                .as_ref()
+                .map_or(0.0, |t| t.value_in_cell(c.mach, c.branch_mach, c.alpha_rad)),
             AeroModel::BuildUp(b) => b.lift_coefficient(c),
         }
     }
@@ -117,14 +127,14 @@ impl Aerodynamics {
     fn table_terms(&self, c: &FlightCondition) -> Option<buildup_table::MachTerms> {
         match &self.model {
             AeroModel::BuildUp(b) => b.tabulated()?.terms(c.mach, c.branch_mach),
-            AeroModel::Tables { .. } => None,
+            AeroModel::Tables(_) => None,
         }
     }
 
     /// True when the model is valid at the flight condition (tables: inside their range).
     pub fn covers(&self, mach: f64, alpha_rad: f64) -> bool {
         match &self.model {
-            AeroModel::Tables { drag, lift } => [drag, lift]
+            AeroModel::Tables(t) => [&t.drag, &t.lift]
                 .into_iter()
                 .flatten()
                 .all(|t| t.covers(mach, alpha_rad)),
@@ -135,7 +145,7 @@ impl Aerodynamics {
     /// Each model in use with its source, for reports.
     pub fn sources(&self) -> Vec<(&'static str, String)> {
         match &self.model {
-            AeroModel::Tables { drag, lift } => [("drag table", drag), ("lift table", lift)]
+            AeroModel::Tables(t) => [("drag table", &t.drag), ("lift table", &t.lift)]
                 .into_iter()
                 .filter_map(|(name, t)| t.as_ref().map(|t| (name, t.described())))
                 .collect(),
@@ -161,14 +171,14 @@ impl Aerodynamics {
                 }
                 _ => b.alpha_for_max_lift_to_drag_unlimited(c),
             },
-            AeroModel::Tables { .. } => None,
+            AeroModel::Tables(_) => None,
         }
     }
 
     /// True when the vehicle has any lift model.
     pub fn has_lift(&self) -> bool {
         match &self.model {
-            AeroModel::Tables { lift, .. } => lift.is_some(),
+            AeroModel::Tables(t) => t.lift.is_some(),
             AeroModel::BuildUp(b) => b.geometry.wing.is_some(),
         }
     }
@@ -176,7 +186,7 @@ impl Aerodynamics {
     /// True when the vehicle has any aerodynamic force at all.
     pub fn has_forces(&self) -> bool {
         match &self.model {
-            AeroModel::Tables { drag, lift } => drag.is_some() || lift.is_some(),
+            AeroModel::Tables(t) => t.drag.is_some() || t.lift.is_some(),
             AeroModel::BuildUp(_) => true,
         }
     }

@@ -57,12 +57,21 @@ impl CoefficientTable {
 
     /// Interpolated value at (`mach`, `alpha_rad`); ends held constant.
     pub fn value(&self, mach: f64, alpha_rad: f64) -> f64 {
+        self.value_in_cell(mach, mach, alpha_rad)
+    }
+
+    /// The value at (`mach`, `alpha_rad`) by the formula of the Mach cell that holds
+    /// `branch_mach`: the cell's straight line continued past its nodes (or the end value,
+    /// held, past the table's ends). A leg locked to one cell ([`super::MachPiece`], whose
+    /// joins are the table's nodes) so never steps across a kink; with `branch_mach` =
+    /// `mach` (off a leg, and inside the cell) it is the table's value, bit for bit.
+    pub fn value_in_cell(&self, mach: f64, branch_mach: f64, alpha_rad: f64) -> f64 {
         if self.is_constant() {
             return self.values[0];
         }
         let columns = self.alpha_rad.len().max(1);
         let at = |i: usize, j: usize| self.values[(i * columns + j).min(self.values.len() - 1)];
-        let (i, wm) = bracket(&self.mach, mach);
+        let (i, wm) = cell(&self.mach, mach, branch_mach);
         let i1 = (i + 1).min(self.mach.len() - 1);
         if self.alpha_rad.is_empty() {
             return at(i, 0) * (1.0 - wm) + at(i1, 0) * wm;
@@ -73,11 +82,78 @@ impl CoefficientTable {
         row(i) * (1.0 - wm) + row(i1) * wm
     }
 
+    /// The Mach numbers at which the table's value has a kink: its nodes (none for a
+    /// constant).
+    fn mach_nodes(&self) -> &[f64] {
+        &self.mach
+    }
+
     /// True when (`mach`, `alpha_rad`) lies inside the tabulated range.
     pub fn covers(&self, mach: f64, alpha_rad: f64) -> bool {
         let inside = |g: &[f64], x: f64| g.is_empty() || (x >= g[0] && x <= g[g.len() - 1]);
         inside(&self.mach, mach) && inside(&self.alpha_rad, alpha_rad)
     }
+}
+
+/// A vehicle's declared tables, C_D and C_L (`None`: no drag, no lift), with the joins of
+/// the pieces of the Mach range a leg flying on them is locked to.
+#[derive(Debug, Clone)]
+pub struct DeclaredTables {
+    pub drag: Option<CoefficientTable>,
+    pub lift: Option<CoefficientTable>,
+    /// The tables' Mach nodes, where their values have kinks ([`cell_joins`]).
+    joins: Vec<f64>,
+}
+
+impl DeclaredTables {
+    pub fn new(drag: Option<CoefficientTable>, lift: Option<CoefficientTable>) -> Self {
+        let joins = cell_joins([&drag, &lift].into_iter().flatten());
+        DeclaredTables { drag, lift, joins }
+    }
+
+    /// The joins of the pieces of the Mach range: both tables' nodes.
+    pub fn joins(&self) -> &[f64] {
+        &self.joins
+    }
+}
+
+/// The narrowest piece of the Mach range a table's nodes bound ([`cell_joins`]); a
+/// [`super::MachPiece`] holds its branch 1e-9 inside its ends.
+const NARROWEST_PIECE: f64 = 1e-6;
+
+/// The joins of the pieces a leg flying on `tables` is locked to: every table's Mach nodes,
+/// increasing, a node less than [`NARROWEST_PIECE`] above the one before it left out (a
+/// piece then spans two cells, each evaluated as the table is).
+fn cell_joins<'a>(tables: impl Iterator<Item = &'a CoefficientTable>) -> Vec<f64> {
+    let mut nodes: Vec<f64> = tables
+        .flat_map(|t| t.mach_nodes().iter().copied())
+        .collect();
+    nodes.sort_by(f64::total_cmp);
+    let mut joins: Vec<f64> = Vec::with_capacity(nodes.len());
+    for m in nodes {
+        if joins.last().is_none_or(|&last| m - last >= NARROWEST_PIECE) {
+            joins.push(m);
+        }
+    }
+    joins
+}
+
+/// The cell of `grid` that holds `branch` and the weight of its upper node at `x`: as
+/// [`bracket`] at `x` when `branch` = `x`, and otherwise the weight continued linearly past
+/// the cell's nodes (0, the end value held, in the two cells past the grid's ends).
+fn cell(grid: &[f64], x: f64, branch: f64) -> (usize, f64) {
+    if branch == x {
+        return bracket(grid, x);
+    }
+    let n = grid.len();
+    if n < 2 || branch <= grid[0] || branch.is_nan() {
+        return (0, 0.0);
+    }
+    if branch >= grid[n - 1] {
+        return (n - 2, 1.0);
+    }
+    let i = crate::numeric::cell_of(grid, branch);
+    (i, (x - grid[i]) / (grid[i + 1] - grid[i]))
 }
 
 #[cfg(test)]
@@ -122,6 +198,37 @@ mod tests {
             assert_eq!(t.value(mach, alpha), 0.15);
             assert!(t.covers(mach, alpha));
         }
+    }
+
+    /// Locked to a cell, the value is the table's inside it, bit for bit, its straight line
+    /// continued past the cell's nodes, and the end value held in the cells past the ends.
+    #[test]
+    fn a_cell_is_the_table_inside_and_its_line_continued_outside() {
+        let t = table_1d();
+        for k in 1..100 {
+            let m = k as f64 * 0.01;
+            assert_eq!(t.value_in_cell(m, 0.5, 0.0), t.value(m, 0.0));
+            assert_eq!(t.value_in_cell(m + 1.0, 1.5, 0.0), t.value(m + 1.0, 0.0));
+        }
+        // The first cell's line (slope 0.4) continued past M 1; the second's (-0.2) below it.
+        assert!((t.value_in_cell(1.1, 0.5, 0.0) - 0.64).abs() < 1e-15);
+        assert!((t.value_in_cell(0.9, 1.5, 0.0) - 0.62).abs() < 1e-15);
+        // Past the ends, the end values, wherever the step goes.
+        assert_eq!(t.value_in_cell(0.1, -0.5, 0.0), 0.2);
+        assert_eq!(t.value_in_cell(1.9, 2.5, 0.0), 0.4);
+    }
+
+    /// The joins are every table's nodes, once, increasing; a node closer than the narrowest
+    /// piece to the one below it is left out.
+    #[test]
+    fn the_joins_are_the_union_of_the_nodes() {
+        let other = CoefficientTable {
+            mach: vec![0.5, 1.0 + 1e-9, 3.0],
+            ..table_1d()
+        };
+        let constant = CoefficientTable::constant(0.1, String::new());
+        let joins = cell_joins([table_1d(), other, constant].iter());
+        assert_eq!(joins, vec![0.0, 0.5, 1.0, 2.0, 3.0]);
     }
 
     #[test]

@@ -4,8 +4,10 @@
 use super::dynamics::{Dynamics, LENGTH_SCALE_M, StateVector};
 use super::events::{StepEnd, excursion, scalar_excursion};
 use super::integrate::EventFunction;
+use crate::atmosphere::Piece;
 use crate::guidance::{Switch, SwitchValue};
 use crate::scenario::{Direction, EndCondition, Phase, Watched, event_names};
+use std::cell::Cell;
 use std::f64::consts::FRAC_PI_2;
 
 /// What a watched crossing means.
@@ -32,9 +34,49 @@ enum Probe {
     Guidance(SwitchValue),
 }
 
+/// The speed of sound at the last few altitudes a leg's watched Mach numbers were taken at.
+/// The ends of a leg's piece of the Mach range and a schedule's Mach nodes all read the
+/// Mach number of the same states (a step's end, and the probes of its rate), so each state's
+/// atmosphere is evaluated once, not once per watched Mach number. The values are the
+/// atmosphere's own, bit for bit.
+#[derive(Debug, Default)]
+pub struct SoundSpeeds {
+    /// (altitude, speed of sound) pairs, m and m/s; NaN altitudes are empty.
+    kept: Cell<[(f64, f64); SOUND_SPEEDS_KEPT]>,
+    /// The slot the next new altitude takes.
+    next: Cell<usize>,
+}
+
+/// How many altitudes [`SoundSpeeds`] keeps: a step's start and end and their probes.
+const SOUND_SPEEDS_KEPT: usize = 4;
+
+impl SoundSpeeds {
+    pub fn new() -> Self {
+        SoundSpeeds {
+            kept: Cell::new([(f64::NAN, 0.0); SOUND_SPEEDS_KEPT]),
+            next: Cell::new(0),
+        }
+    }
+
+    /// The speed of sound at `altitude_m` in `air`, m/s.
+    fn at(&self, air: &Piece, altitude_m: f64) -> f64 {
+        let mut kept = self.kept.get();
+        if let Some(&(_, a)) = kept.iter().find(|(h, _)| *h == altitude_m) {
+            return a;
+        }
+        let a = air.ambient(altitude_m).speed_of_sound_m_s;
+        let slot = self.next.get();
+        kept[slot] = (altitude_m, a);
+        self.kept.set(kept);
+        self.next.set((slot + 1) % SOUND_SPEEDS_KEPT);
+        a
+    }
+}
+
 /// One watched function of one leg.
 pub struct Watch<'a> {
     dynamics: &'a Dynamics<'a>,
+    sound_speeds: &'a SoundSpeeds,
     probe: Probe,
     direction: Direction,
     pub role: Role,
@@ -55,8 +97,8 @@ impl EventFunction for Watch<'_> {
                     Watched::VerticalVelocity => s.velocity_m_s * s.flight_path_angle_rad.sin(),
                     Watched::FlightPathAngleMagnitude => s.flight_path_angle_rad.abs(),
                     Watched::Mach => {
-                        let ambient = self.dynamics.air.ambient(s.altitude_m);
-                        s.velocity_m_s.abs() / ambient.speed_of_sound_m_s
+                        let sound = self.sound_speeds.at(&self.dynamics.air, s.altitude_m);
+                        s.velocity_m_s.abs() / sound
                     }
                 };
                 observed - value
@@ -142,13 +184,16 @@ const ALTITUDE_COMPONENT: usize = 1;
 /// the phase's schedule has a kink, the ends of the leg's piece of the vehicle's Mach range
 /// and the bounds of its piece of the atmosphere's profile (the breakpoints it can cross
 /// first), in that order (the first of simultaneous crossings wins).
+/// The Mach numbers' atmosphere is taken from `sound_speeds`.
 pub fn watch_list<'a>(
     phase: &Phase,
     switches: &[Switch],
     dynamics: &'a Dynamics<'a>,
+    sound_speeds: &'a SoundSpeeds,
 ) -> Vec<Watch<'a>> {
     let quantity = |watched, value, direction, role| Watch {
         dynamics,
+        sound_speeds,
         probe: Probe::Quantity { watched, value },
         direction,
         role,
@@ -185,6 +230,7 @@ pub fn watch_list<'a>(
     }
     list.extend(switches.iter().map(|s| Watch {
         dynamics,
+        sound_speeds,
         probe: Probe::Guidance(s.value),
         direction: s.direction,
         role: Role::Switch(*s),

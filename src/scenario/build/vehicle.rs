@@ -303,7 +303,7 @@ fn table_model(c: &mut Collector, a: &raw::AeroFile, d2: f64) -> Aerodynamics {
         .and_then(|t| build_table(c, t, "aerodynamics.lift"));
     Aerodynamics {
         reference_area_m2: area.value.si,
-        model: AeroModel::Tables { drag, lift },
+        model: AeroModel::tables(drag, lift),
     }
 }
 
@@ -328,10 +328,7 @@ fn build_drag(c: &mut Collector, d: &Spanned<raw::DragFile>) -> Option<Coefficie
 fn no_aerodynamics(reference_area_m2: f64) -> Aerodynamics {
     Aerodynamics {
         reference_area_m2,
-        model: AeroModel::Tables {
-            drag: None,
-            lift: None,
-        },
+        model: AeroModel::tables(None, None),
     }
 }
 
