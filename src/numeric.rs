@@ -54,10 +54,36 @@ pub fn cell_of(grid: &[f64], x: f64) -> usize {
     grid.partition_point(|&g| g <= x) - 1
 }
 
+/// The cell of `grid` that holds `branch` and the weight of its upper node at `x`: as
+/// [`bracket`] at `x` when `branch` = `x`, and otherwise the weight continued linearly past
+/// the cell's nodes (0, the first node's value held, below the grid; 1, the last node's,
+/// above it). A leg locked to one cell of a piecewise-linear function
+/// ([`crate::aero::MachPiece`]) so never steps across a kink.
+pub fn bracket_in_cell(grid: &[f64], x: f64, branch: f64) -> (usize, f64) {
+    if branch == x {
+        return bracket(grid, x);
+    }
+    let n = grid.len();
+    if n < 2 || branch <= grid[0] || branch.is_nan() {
+        return (0, 0.0);
+    }
+    if branch >= grid[n - 1] {
+        return (n - 2, 1.0);
+    }
+    let i = cell_of(grid, branch);
+    (i, (x - grid[i]) / (grid[i + 1] - grid[i]))
+}
+
 /// Piecewise-linear interpolation of `values` over `grid` at `x`, the end values held
 /// beyond the ends. `grid` and `values` have the same, non-zero length.
 pub fn interpolate(grid: &[f64], values: &[f64], x: f64) -> f64 {
-    let (i, w) = bracket(grid, x);
+    interpolate_in_cell(grid, values, x, x)
+}
+
+/// [`interpolate`] by the formula of the cell that holds `branch` ([`bracket_in_cell`]):
+/// the cell's straight line at `x`, or an end value held.
+pub fn interpolate_in_cell(grid: &[f64], values: &[f64], x: f64, branch: f64) -> f64 {
+    let (i, w) = bracket_in_cell(grid, x, branch);
     let right = (i + 1).min(values.len() - 1);
     values[i] * (1.0 - w) + values[right] * w
 }

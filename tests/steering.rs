@@ -252,3 +252,29 @@ fn the_equilibrium_glide_enters_at_its_angle_and_holds_it() {
     }
     assert!(glide.iter().filter(|s| s.time_s > recovered).count() > 3);
 }
+
+/// A glide on a Mach schedule with kinks at seven nodes flies one cell of it at a time (the
+/// nodes are joins of its piece of the Mach range, each cell's line continued past them):
+/// its range at rtol = atol = 1e-10 lies within 1e-3 m of its value at 1e-12 (1.3e-4 m
+/// measured, as when the nodes were watched as they are), and the flight costs at most 1,900
+/// RHS evaluations (1,725 measured; 2,432 when the steps met the kinks and located them on
+/// exact trial steps).
+#[test]
+fn a_mach_schedule_glide_flies_one_cell_at_a_time() {
+    let glide = |tol: f64| {
+        let mut sc = glide_with(
+            "{ incidence_schedule: { mach: [0.5, 1, 2, 3, 4, 5, 6], \
+             incidence: [10 deg, 12 deg, 9 deg, 7 deg, 5 deg, 4 deg, 3 deg] } }",
+        );
+        (sc.solver.rtol, sc.solver.atol) = (tol, tol);
+        fly(&sc)
+    };
+    let range = |t: &wingrange::sim::Trajectory| event(t, "impact").state.range_m;
+    let (nominal, reference) = (glide(1e-10), glide(1e-12));
+    let gap = (range(&nominal) - range(&reference)).abs();
+    assert!(gap < 1e-3, "{gap} m");
+    let rhs: u64 = (nominal.phases.iter())
+        .map(|p| p.stats.rhs_evaluations + p.event_location_stats.rhs_evaluations)
+        .sum();
+    assert!(rhs <= 1_900, "{rhs} RHS evaluations");
+}

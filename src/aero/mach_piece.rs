@@ -67,6 +67,15 @@ impl MachPiece {
         }
     }
 
+    /// The Mach numbers in both pieces (of two sets of joins: the vehicle's and a
+    /// schedule's).
+    pub fn and(self, other: MachPiece) -> MachPiece {
+        MachPiece {
+            lower: self.lower.max(other.lower),
+            upper: self.upper.min(other.upper),
+        }
+    }
+
     /// The Mach number that picks each join's formula at flight Mach number `mach`: `mach`
     /// itself inside the piece, and past its ends the nearest Mach number inside it.
     pub fn branch(&self, mach: f64) -> f64 {

@@ -5,7 +5,7 @@
 //! and never overshoots them. Outside the table the end values are held (no extrapolation);
 //! the run records a warning when the flight leaves the table's range.
 
-use crate::numeric::bracket;
+use crate::numeric::{bracket, bracket_in_cell};
 
 /// A coefficient tabulated against Mach number, optionally also against incidence, or a
 /// constant ([`CoefficientTable::constant`]: no Mach numbers, one value, valid everywhere).
@@ -71,7 +71,7 @@ impl CoefficientTable {
         }
         let columns = self.alpha_rad.len().max(1);
         let at = |i: usize, j: usize| self.values[(i * columns + j).min(self.values.len() - 1)];
-        let (i, wm) = cell(&self.mach, mach, branch_mach);
+        let (i, wm) = bracket_in_cell(&self.mach, mach, branch_mach);
         let i1 = (i + 1).min(self.mach.len() - 1);
         if self.alpha_rad.is_empty() {
             return at(i, 0) * (1.0 - wm) + at(i1, 0) * wm;
@@ -136,24 +136,6 @@ fn cell_joins<'a>(tables: impl Iterator<Item = &'a CoefficientTable>) -> Vec<f64
         }
     }
     joins
-}
-
-/// The cell of `grid` that holds `branch` and the weight of its upper node at `x`: as
-/// [`bracket`] at `x` when `branch` = `x`, and otherwise the weight continued linearly past
-/// the cell's nodes (0, the end value held, in the two cells past the grid's ends).
-fn cell(grid: &[f64], x: f64, branch: f64) -> (usize, f64) {
-    if branch == x {
-        return bracket(grid, x);
-    }
-    let n = grid.len();
-    if n < 2 || branch <= grid[0] || branch.is_nan() {
-        return (0, 0.0);
-    }
-    if branch >= grid[n - 1] {
-        return (n - 2, 1.0);
-    }
-    let i = crate::numeric::cell_of(grid, branch);
-    (i, (x - grid[i]) / (grid[i + 1] - grid[i]))
 }
 
 #[cfg(test)]

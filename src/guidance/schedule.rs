@@ -15,8 +15,10 @@
 //!   steered off the vertical: by turning its thrust.
 //!
 //! A table is piecewise linear, so the commanded angle is continuous in time (or Mach) and
-//! each law is one mode; the nodes are leg boundaries (times) or watched crossings (Mach), so
-//! the integrator never steps across a kink.
+//! each law is one mode. The integrator never steps across a kink: a time schedule's nodes
+//! are leg boundaries, and a Mach schedule's are joins of the leg's piece of the Mach range
+//! ([`crate::aero::MachPiece`]), so a leg reads one cell's line, continued past its nodes,
+//! and watches the nodes as breakpoints.
 
 use crate::scenario::{Schedule, ScheduleAxis};
 
@@ -32,7 +34,8 @@ pub fn next_node_s(schedule: &Schedule, phase_start_s: f64, t_s: f64) -> Option<
     }
 }
 
-/// The Mach numbers at which `schedule` has a kink (Mach schedules only).
+/// The Mach numbers at which `schedule` has a kink (Mach schedules only): the joins of the
+/// pieces of the Mach range a leg flying it is locked to.
 pub fn mach_nodes(schedule: &Schedule) -> &[f64] {
     match schedule.axis {
         ScheduleAxis::Mach => &schedule.at,
@@ -40,10 +43,12 @@ pub fn mach_nodes(schedule: &Schedule) -> &[f64] {
     }
 }
 
-/// The scheduled angle, rad, at `elapsed_s` into the phase and Mach `mach`.
-pub fn angle(schedule: &Schedule, elapsed_s: f64, mach: f64) -> f64 {
+/// The scheduled angle, rad, at `elapsed_s` into the phase and Mach `mach`, a Mach
+/// schedule read by the cell that holds `branch_mach` (the leg's piece of the Mach range:
+/// [`crate::aero::FlightCondition::branch_mach`]).
+pub fn angle(schedule: &Schedule, elapsed_s: f64, (mach, branch_mach): (f64, f64)) -> f64 {
     match schedule.axis {
         ScheduleAxis::Elapsed => schedule.angle_at(elapsed_s),
-        ScheduleAxis::Mach => schedule.angle_at(mach),
+        ScheduleAxis::Mach => schedule.angle_in_cell(mach, branch_mach),
     }
 }

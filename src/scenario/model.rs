@@ -208,6 +208,13 @@ impl Schedule {
     pub fn angle_at(&self, x: f64) -> f64 {
         crate::numeric::interpolate(&self.at, &self.angle_rad, x)
     }
+
+    /// The scheduled angle at abscissa `x` by the formula of the cell that holds `branch`
+    /// (its line continued past the cell's nodes: [`crate::numeric::interpolate_in_cell`]),
+    /// rad; [`Self::angle_at`] when `branch` = `x`.
+    pub fn angle_in_cell(&self, x: f64, branch: f64) -> f64 {
+        crate::numeric::interpolate_in_cell(&self.at, &self.angle_rad, x, branch)
+    }
 }
 
 /// A finite pitch-over at a phase's start (the what-if of assumption 1): the path is turned

@@ -113,8 +113,9 @@ pub struct Dynamics<'a> {
     pub environment: Environment<'a>,
     /// The piece of the atmosphere's profile the leg flies in ([`Piece::whole`] off a leg).
     pub air: Piece,
-    /// The piece of the vehicle's Mach range whose formulas the leg evaluates
-    /// ([`MachPiece::WHOLE`] off a leg).
+    /// The piece of the Mach range (between two joins of the vehicle's aerodynamics or of
+    /// the phase's Mach schedule) whose formulas the leg evaluates ([`MachPiece::WHOLE`] off
+    /// a leg).
     pub mach_piece: MachPiece,
     pub mode: Mode,
     pub segment: Option<&'a Segment>,
@@ -139,8 +140,9 @@ impl Dynamics<'_> {
         let speed = s.velocity_m_s.abs();
         let mach = speed / ambient.speed_of_sound_m_s;
         let theta = s.flight_path_angle_rad;
+        let condition = FlightCondition::in_air(mach, 0.0, &ambient).in_piece(self.mach_piece);
         let flight = Flight {
-            condition: FlightCondition::in_air(mach, 0.0, &ambient).in_piece(self.mach_piece),
+            condition,
             dynamic_pressure_pa: 0.5 * ambient.density_kg_m3 * speed * speed,
             reference_area_m2: env.aerodynamics.reference_area_m2,
             mass_kg: s.mass_kg,
@@ -152,7 +154,8 @@ impl Dynamics<'_> {
                 .earth
                 .horizon_turn_rate(s.altitude_m, speed * theta.cos()),
             scheduled_angle_rad: self.schedule.map_or(0.0, |p| {
-                crate::guidance::schedule::angle(p.schedule, t - p.phase_start_s, mach)
+                let machs = (mach, condition.branch_mach);
+                crate::guidance::schedule::angle(p.schedule, t - p.phase_start_s, machs)
             }),
         };
         (flight, ambient)

@@ -248,17 +248,29 @@ impl<'a> Runner<'a> {
         };
         let mach = mach_of(y);
         // On a join: whether the Mach number rises, read along the derivative as a start on
-        // a watched root is ([`super::events::DEPARTURE_S`]).
+        // a watched root is ([`super::events::DEPARTURE_S`]), once.
+        let departure = std::cell::OnceCell::new();
         let rising = || {
-            let mut f = StateVector::zeros();
-            self.dynamics(mode, t).vector_derivative(t, y, &mut f);
-            mach_of(&(y + f * super::events::DEPARTURE_S)) > mach
+            *departure.get_or_init(|| {
+                let mut f = StateVector::zeros();
+                self.dynamics(mode, t).vector_derivative(t, y, &mut f);
+                mach_of(&(y + f * super::events::DEPARTURE_S)) > mach
+            })
         };
-        // Where the atmosphere is evaluated as it is (above 86 km), so are the aerodynamics.
+        // The joins are the vehicle's and the phase's Mach schedule's nodes. Where the
+        // atmosphere is evaluated as it is (above 86 km), so are the aerodynamics and the
+        // schedule (whose nodes are then watched as they are: `watch::watch_list`).
+        let schedule_nodes = (self.schedule).map_or(&[][..], |p| {
+            crate::guidance::schedule::mach_nodes(p.schedule)
+        });
         let mach_piece = if air.is_model_as_is() {
             MachPiece::WHOLE
         } else {
-            MachPiece::at(aero.mach_joins(), mach, rising)
+            MachPiece::at(aero.mach_joins(), mach, rising).and(MachPiece::at(
+                schedule_nodes,
+                mach,
+                rising,
+            ))
         };
         Dynamics {
             air,

@@ -181,7 +181,8 @@ const ALTITUDE_COMPONENT: usize = 1;
 /// Everything a leg of `phase` watches under `dynamics`: the phase's crossing conditions,
 /// the ground (unless the phase ends on `impact` itself), a loop (theta past 90 deg, in a
 /// phase that is not vertical), the guidance mode's `switches`, the Mach numbers at which
-/// the phase's schedule has a kink, the ends of the leg's piece of the vehicle's Mach range
+/// the phase's schedule has a kink (where the leg flies the whole Mach range; elsewhere they
+/// are ends of its piece), the ends of the leg's piece of the Mach range
 /// and the bounds of its piece of the atmosphere's profile (the breakpoints it can cross
 /// first), in that order (the first of simultaneous crossings wins).
 /// The Mach numbers' atmosphere is taken from `sound_speeds`.
@@ -236,7 +237,10 @@ pub fn watch_list<'a>(
         role: Role::Switch(*s),
         continued: false,
     }));
-    let mach_kinks = dynamics.schedule.map_or(&[][..], |p| {
+    // A Mach schedule's nodes are the ends of the leg's piece of the Mach range, except
+    // where the leg flies the whole range (above 86 km): there they are watched as they are.
+    let whole_range = dynamics.mach_piece == crate::aero::MachPiece::WHOLE;
+    let mach_kinks = (dynamics.schedule.filter(|_| whole_range)).map_or(&[][..], |p| {
         crate::guidance::schedule::mach_nodes(p.schedule)
     });
     list.extend(
