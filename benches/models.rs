@@ -53,6 +53,7 @@ fn build_up_coefficients(bencher: divan::Bencher, evaluation: Evaluation) {
         reynolds_per_m: 2e7,
         temperature_k: 220.0,
         branch_mach: 3.3,
+        incidence_piece: wingrange::aero::IncidencePiece::WHOLE,
     };
     bencher.bench_local(|| vehicle.aerodynamics.coefficients(black_box(&condition)));
 }

@@ -7,7 +7,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::path::Path;
-use wingrange::aero::{AeroModel, Evaluation, MachPiece};
+use wingrange::aero::{AeroModel, Evaluation, IncidencePiece, MachPiece};
 use wingrange::atmosphere::Piece;
 use wingrange::guidance::Mode;
 use wingrange::scenario::{Scenario, Schedule, ScheduleAxis, load};
@@ -144,6 +144,7 @@ fn evaluate_everywhere(sc: &Scenario) -> (u64, u64) {
                         environment,
                         air,
                         mach_piece,
+                        incidence_piece: IncidencePiece::WHOLE,
                         mode,
                         segment,
                         scaling,

@@ -25,9 +25,9 @@
 //! area for the body and on planform area for wing and tail (Section IV's "based on wing
 //! area"), or a Reynolds-number-dependent C_f when the vehicle asks for it.
 
-use super::MachPiece;
 use super::base_pressure::BaseCorrelation;
 use super::buildup_table::{BuildUpTable, MachTerms};
+use super::{IncidencePiece, MachPiece};
 use super::{conical, friction, smooth};
 use crate::atmosphere::Ambient;
 use crate::geometry::{Geometry, Surface};
@@ -97,6 +97,9 @@ pub struct FlightCondition {
     /// The Mach number that picks each join's formula ([`smooth::hermite_join`]): `mach`
     /// itself, or on a leg locked to a [`MachPiece`], a Mach number inside the piece.
     pub branch_mach: f64,
+    /// The piece of the incidence range whose cell formulas a declared table evaluates
+    /// ([`IncidencePiece::WHOLE`] off a leg: the table as it is).
+    pub incidence_piece: IncidencePiece,
 }
 
 impl FlightCondition {
@@ -111,6 +114,7 @@ impl FlightCondition {
                 / friction::sutherland_viscosity(ambient.temperature_k),
             temperature_k: ambient.temperature_k,
             branch_mach: mach,
+            incidence_piece: IncidencePiece::WHOLE,
         }
     }
 
@@ -125,6 +129,19 @@ impl FlightCondition {
             branch_mach: piece.branch(self.mach),
             ..self
         }
+    }
+
+    /// The same condition evaluated with the cell formulas of the incidence piece `piece`.
+    pub fn in_incidence_piece(self, piece: IncidencePiece) -> Self {
+        FlightCondition {
+            incidence_piece: piece,
+            ..self
+        }
+    }
+
+    /// The incidence and the one that picks a declared table's incidence cell, rad.
+    pub fn incidences(&self) -> (f64, f64) {
+        (self.alpha_rad, self.incidence_piece.branch(self.alpha_rad))
     }
 
     /// [`Self::in_air`] at sea level in the U.S. 1976 atmosphere (what `inspect` and the

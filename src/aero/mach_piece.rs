@@ -26,6 +26,11 @@ const INSIDE: f64 = 1e-9;
 /// crossing of a piece's end lies within about 1e-8 of it.
 pub const ON_JOIN: f64 = 1e-12;
 
+/// The incidences, rad, between two consecutive incidence nodes of a vehicle's declared
+/// tables: a leg evaluates one incidence cell's formula, continued past its ends, as it
+/// evaluates one piece of the Mach range (the same arithmetic on the incidence axis).
+pub type IncidencePiece = MachPiece;
+
 /// The Mach numbers between two consecutive joins of a vehicle's aerodynamics.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MachPiece {

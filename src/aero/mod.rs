@@ -16,7 +16,7 @@ mod table;
 
 pub use buildup::{BuildUp, Evaluation, FlightCondition};
 pub use buildup_table::BuildUpTable;
-pub use mach_piece::MachPiece;
+pub use mach_piece::{IncidencePiece, MachPiece};
 pub use table::{CoefficientTable, DeclaredTables};
 
 /// How closely [`Aerodynamics::incidence_for_lift`] solves for the incidence, rad.
@@ -62,7 +62,17 @@ impl Aerodynamics {
     pub fn mach_joins(&self) -> &[f64] {
         match &self.model {
             AeroModel::BuildUp(b) => &b.joins,
-            AeroModel::Tables(t) => t.joins(),
+            AeroModel::Tables(t) => t.mach_joins(),
+        }
+    }
+
+    /// The incidences, rad, at which the coefficients' slope in incidence jumps: a declared
+    /// table's incidence nodes ([`IncidencePiece`]: a leg flies between two of them); none
+    /// for the build-up, which is smooth in incidence.
+    pub fn incidence_joins(&self) -> &[f64] {
+        match &self.model {
+            AeroModel::BuildUp(_) => &[],
+            AeroModel::Tables(t) => t.incidence_joins(),
         }
     }
 
@@ -70,8 +80,7 @@ impl Aerodynamics {
     pub fn coefficients(&self, c: &FlightCondition) -> (f64, f64) {
         match &self.model {
             AeroModel::Tables(t) => {
-                let value =
-                    |t: &CoefficientTable| t.value_in_cell(c.mach, c.branch_mach, c.alpha_rad);
+                let value = |t: &CoefficientTable| t.value_in_cell(c.machs(), c.incidences());
                 (
                     t.drag.as_ref().map_or(0.0, value),
                     t.lift.as_ref().map_or(0.0, value),
@@ -88,7 +97,7 @@ impl Aerodynamics {
             AeroModel::Tables(t) => t
                 .lift
                 .as_ref()
-                .map_or(0.0, |t| t.value_in_cell(c.mach, c.branch_mach, c.alpha_rad)),
+                .map_or(0.0, |t| t.value_in_cell(c.machs(), c.incidences())),
             AeroModel::BuildUp(b) => b.lift_coefficient(c),
         }
     }

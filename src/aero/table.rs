@@ -5,7 +5,7 @@
 //! and never overshoots them. Outside the table the end values are held (no extrapolation);
 //! the run records a warning when the flight leaves the table's range.
 
-use crate::numeric::{bracket, bracket_in_cell};
+use crate::numeric::bracket_in_cell;
 
 /// A coefficient tabulated against Mach number, optionally also against incidence, or a
 /// constant ([`CoefficientTable::constant`]: no Mach numbers, one value, valid everywhere).
@@ -57,15 +57,20 @@ impl CoefficientTable {
 
     /// Interpolated value at (`mach`, `alpha_rad`); ends held constant.
     pub fn value(&self, mach: f64, alpha_rad: f64) -> f64 {
-        self.value_in_cell(mach, mach, alpha_rad)
+        self.value_in_cell((mach, mach), (alpha_rad, alpha_rad))
     }
 
-    /// The value at (`mach`, `alpha_rad`) by the formula of the Mach cell that holds
-    /// `branch_mach`: the cell's straight line continued past its nodes (or the end value,
-    /// held, past the table's ends). A leg locked to one cell ([`super::MachPiece`], whose
-    /// joins are the table's nodes) so never steps across a kink; with `branch_mach` =
-    /// `mach` (off a leg, and inside the cell) it is the table's value, bit for bit.
-    pub fn value_in_cell(&self, mach: f64, branch_mach: f64, alpha_rad: f64) -> f64 {
+    /// The value at (`mach`, `alpha_rad`) by the formula of the cell that holds
+    /// (`branch_mach`, `branch_alpha_rad`): the cell's bilinear formula continued past its
+    /// nodes (or the end values, held, past the table's ends). A leg locked to one cell
+    /// ([`super::MachPiece`] and [`super::IncidencePiece`], whose joins are the table's
+    /// nodes) so never steps across a kink; with the branches equal to the flight's own
+    /// values (off a leg, and inside the cell) it is the table's value, bit for bit.
+    pub fn value_in_cell(
+        &self,
+        (mach, branch_mach): (f64, f64),
+        (alpha_rad, branch_alpha_rad): (f64, f64),
+    ) -> f64 {
         if self.is_constant() {
             return self.values[0];
         }
@@ -76,16 +81,10 @@ impl CoefficientTable {
         if self.alpha_rad.is_empty() {
             return at(i, 0) * (1.0 - wm) + at(i1, 0) * wm;
         }
-        let (j, wa) = bracket(&self.alpha_rad, alpha_rad);
+        let (j, wa) = bracket_in_cell(&self.alpha_rad, alpha_rad, branch_alpha_rad);
         let j1 = (j + 1).min(self.alpha_rad.len() - 1);
         let row = |i: usize| at(i, j) * (1.0 - wa) + at(i, j1) * wa;
         row(i) * (1.0 - wm) + row(i1) * wm
-    }
-
-    /// The Mach numbers at which the table's value has a kink: its nodes (none for a
-    /// constant).
-    fn mach_nodes(&self) -> &[f64] {
-        &self.mach
     }
 
     /// True when (`mach`, `alpha_rad`) lies inside the tabulated range.
@@ -96,38 +95,51 @@ impl CoefficientTable {
 }
 
 /// A vehicle's declared tables, C_D and C_L (`None`: no drag, no lift), with the joins of
-/// the pieces of the Mach range a leg flying on them is locked to.
+/// the pieces of the Mach and incidence ranges a leg flying on them is locked to.
 #[derive(Debug, Clone)]
 pub struct DeclaredTables {
     pub drag: Option<CoefficientTable>,
     pub lift: Option<CoefficientTable>,
     /// The tables' Mach nodes, where their values have kinks ([`cell_joins`]).
-    joins: Vec<f64>,
+    mach_joins: Vec<f64>,
+    /// The tables' incidence nodes, rad.
+    incidence_joins: Vec<f64>,
 }
 
 impl DeclaredTables {
     pub fn new(drag: Option<CoefficientTable>, lift: Option<CoefficientTable>) -> Self {
-        let joins = cell_joins([&drag, &lift].into_iter().flatten());
-        DeclaredTables { drag, lift, joins }
+        let tables = || [&drag, &lift].into_iter().flatten();
+        let mach_joins = cell_joins(tables().map(|t| &t.mach[..]));
+        let incidence_joins = cell_joins(tables().map(|t| &t.alpha_rad[..]));
+        DeclaredTables {
+            drag,
+            lift,
+            mach_joins,
+            incidence_joins,
+        }
     }
 
-    /// The joins of the pieces of the Mach range: both tables' nodes.
-    pub fn joins(&self) -> &[f64] {
-        &self.joins
+    /// The joins of the pieces of the Mach range: both tables' Mach nodes.
+    pub fn mach_joins(&self) -> &[f64] {
+        &self.mach_joins
+    }
+
+    /// The joins of the pieces of the incidence range: both tables' incidence nodes, rad.
+    pub fn incidence_joins(&self) -> &[f64] {
+        &self.incidence_joins
     }
 }
 
-/// The narrowest piece of the Mach range a table's nodes bound ([`cell_joins`]); a
+/// The narrowest piece a table's nodes bound ([`cell_joins`]), in Mach or rad; a
 /// [`super::MachPiece`] holds its branch 1e-9 inside its ends.
 const NARROWEST_PIECE: f64 = 1e-6;
 
-/// The joins of the pieces a leg flying on `tables` is locked to: every table's Mach nodes,
-/// increasing, a node less than [`NARROWEST_PIECE`] above the one before it left out (a
-/// piece then spans two cells, each evaluated as the table is).
-fn cell_joins<'a>(tables: impl Iterator<Item = &'a CoefficientTable>) -> Vec<f64> {
-    let mut nodes: Vec<f64> = tables
-        .flat_map(|t| t.mach_nodes().iter().copied())
-        .collect();
+/// The joins of the pieces a leg flying on tables with the node sets `grids` (on one axis:
+/// Mach or incidence) is locked to: every node, increasing, a node less than
+/// [`NARROWEST_PIECE`] above the one before it left out (a piece then spans two cells, each
+/// evaluated as the table is).
+fn cell_joins<'a>(grids: impl Iterator<Item = &'a [f64]>) -> Vec<f64> {
+    let mut nodes: Vec<f64> = grids.flatten().copied().collect();
     nodes.sort_by(f64::total_cmp);
     let mut joins: Vec<f64> = Vec::with_capacity(nodes.len());
     for m in nodes {
@@ -189,15 +201,40 @@ mod tests {
         let t = table_1d();
         for k in 1..100 {
             let m = k as f64 * 0.01;
-            assert_eq!(t.value_in_cell(m, 0.5, 0.0), t.value(m, 0.0));
-            assert_eq!(t.value_in_cell(m + 1.0, 1.5, 0.0), t.value(m + 1.0, 0.0));
+            assert_eq!(t.value_in_cell((m, 0.5), (0.0, 0.0)), t.value(m, 0.0));
+            assert_eq!(
+                t.value_in_cell((m + 1.0, 1.5), (0.0, 0.0)),
+                t.value(m + 1.0, 0.0)
+            );
         }
         // The first cell's line (slope 0.4) continued past M 1; the second's (-0.2) below it.
-        assert!((t.value_in_cell(1.1, 0.5, 0.0) - 0.64).abs() < 1e-15);
-        assert!((t.value_in_cell(0.9, 1.5, 0.0) - 0.62).abs() < 1e-15);
+        assert!((t.value_in_cell((1.1, 0.5), (0.0, 0.0)) - 0.64).abs() < 1e-15);
+        assert!((t.value_in_cell((0.9, 1.5), (0.0, 0.0)) - 0.62).abs() < 1e-15);
         // Past the ends, the end values, wherever the step goes.
-        assert_eq!(t.value_in_cell(0.1, -0.5, 0.0), 0.2);
-        assert_eq!(t.value_in_cell(1.9, 2.5, 0.0), 0.4);
+        assert_eq!(t.value_in_cell((0.1, -0.5), (0.0, 0.0)), 0.2);
+        assert_eq!(t.value_in_cell((1.9, 2.5), (0.0, 0.0)), 0.4);
+    }
+
+    /// A two-dimensional table locked to an incidence cell continues that cell's line in
+    /// incidence past its nodes, and is the table inside it.
+    #[test]
+    fn an_incidence_cell_continues_its_line() {
+        let t = CoefficientTable {
+            mach: vec![2.0, 4.0],
+            alpha_rad: vec![0.0, 0.1, 0.2],
+            values: vec![0.0, 0.1, 0.15, 0.0, 0.2, 0.3],
+            source: String::new(),
+        };
+        // At M 2 the first cell's slope is 1 per rad: 0.15 at 0.15 rad, where the table has
+        // 0.125.
+        assert!((t.value_in_cell((2.0, 2.0), (0.15, 0.05)) - 0.15).abs() < 1e-15);
+        assert!((t.value(2.0, 0.15) - 0.125).abs() < 1e-15);
+        for alpha in [0.01, 0.05, 0.09] {
+            assert_eq!(
+                t.value_in_cell((3.0, 3.0), (alpha, 0.05)),
+                t.value(3.0, alpha)
+            );
+        }
     }
 
     /// The joins are every table's nodes, once, increasing; a node closer than the narrowest
@@ -209,7 +246,8 @@ mod tests {
             ..table_1d()
         };
         let constant = CoefficientTable::constant(0.1, String::new());
-        let joins = cell_joins([table_1d(), other, constant].iter());
+        let tables = [table_1d(), other, constant];
+        let joins = cell_joins(tables.iter().map(|t| &t.mach[..]));
         assert_eq!(joins, vec![0.0, 0.5, 1.0, 2.0, 3.0]);
     }
 

@@ -81,6 +81,12 @@ impl Mode {
         }
     }
 
+    /// Whether the incidence this mode commands can change along a leg (every mode but
+    /// vertical flight and a fixed incidence).
+    pub fn varies_incidence(&self) -> bool {
+        !matches!(self, Mode::Vertical | Mode::Fixed { .. })
+    }
+
     /// The turn rate this mode holds exactly, rad/s, if it holds one: its lift is then the
     /// one that gives that rate ([`Flight::lift_for_turn_rate_n`]), not the coefficients'.
     pub fn held_turn_rate(&self) -> Option<f64> {

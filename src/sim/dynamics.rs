@@ -17,7 +17,7 @@
 //! In a vertical phase theta is held at +/-90 deg and V is the signed speed along the
 //! vertical: dV/dt = (F - D sign V)/m - g, dtheta/dt = 0, dx/dt = 0, dy/dt = V.
 
-use crate::aero::{Aerodynamics, FlightCondition, MachPiece};
+use crate::aero::{Aerodynamics, FlightCondition, IncidencePiece, MachPiece};
 use crate::atmosphere::{Ambient, AtmosphereModel, Piece};
 use crate::earth::Earth;
 use crate::guidance::{Flight, Mode};
@@ -117,6 +117,10 @@ pub struct Dynamics<'a> {
     /// the phase's Mach schedule) whose formulas the leg evaluates ([`MachPiece::WHOLE`] off
     /// a leg).
     pub mach_piece: MachPiece,
+    /// The piece of the incidence range (between two incidence nodes of the vehicle's
+    /// declared tables) whose cell formulas the leg evaluates ([`IncidencePiece::WHOLE`] off
+    /// a leg, and on a leg whose incidence is constant).
+    pub incidence_piece: IncidencePiece,
     pub mode: Mode,
     pub segment: Option<&'a Segment>,
     pub scaling: Scaling,
@@ -140,7 +144,9 @@ impl Dynamics<'_> {
         let speed = s.velocity_m_s.abs();
         let mach = speed / ambient.speed_of_sound_m_s;
         let theta = s.flight_path_angle_rad;
-        let condition = FlightCondition::in_air(mach, 0.0, &ambient).in_piece(self.mach_piece);
+        let condition = FlightCondition::in_air(mach, 0.0, &ambient)
+            .in_piece(self.mach_piece)
+            .in_incidence_piece(self.incidence_piece);
         let flight = Flight {
             condition,
             dynamic_pressure_pa: 0.5 * ambient.density_kg_m3 * speed * speed,
@@ -159,6 +165,13 @@ impl Dynamics<'_> {
             }),
         };
         (flight, ambient)
+    }
+
+    /// The wing incidence the leg's guidance mode commands at time `t`, scaled state `y`,
+    /// rad.
+    pub fn incidence(&self, t: f64, y: &StateVector) -> f64 {
+        let (flight, _) = self.flight(t, &self.scaling.to_state(y));
+        self.mode.incidence(&flight, self.environment.aerodynamics)
     }
 
     /// Thrust, aerodynamic forces and gravity at time `t`, state `s`.

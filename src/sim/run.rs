@@ -20,7 +20,7 @@ use super::integrate::{EventFunction, Leg, LegFailure, SolverStats, Stop, integr
 use super::locate::{Located, locate_first};
 use super::record::{EventRecord, PhaseEnd, Sample, Trajectory};
 use super::watch::{Role, Watch};
-use crate::aero::MachPiece;
+use crate::aero::{IncidencePiece, MachPiece};
 use crate::atmosphere::Piece;
 use crate::guidance::{self, Mode, Switch, pitch_over, schedule};
 use crate::propulsion::{Segment, ThrustProgram};
@@ -29,6 +29,7 @@ use std::f64::consts::FRAC_PI_2;
 
 mod dense;
 mod extrema;
+mod leg_pieces;
 mod pad;
 mod phase;
 
@@ -222,60 +223,11 @@ impl<'a> Runner<'a> {
             environment: self.environment,
             air: Piece::whole(self.environment.atmosphere),
             mach_piece: MachPiece::WHOLE,
+            incidence_piece: IncidencePiece::WHOLE,
             mode,
             segment: self.engine.segment_at(t),
             scaling: self.scaling,
             schedule: self.schedule,
-        }
-    }
-
-    /// The right-hand side of a leg that starts at (`t`, `y`) in `mode`: in the piece of the
-    /// atmosphere's profile the flight is in there, or departs into from a breakpoint, and in
-    /// the piece of the vehicle's Mach range that holds its Mach number there.
-    fn leg_dynamics(&self, mode: Mode, (t, y): (f64, &StateVector)) -> Dynamics<'a> {
-        let s = self.scaling.to_state(y);
-        let climbing = s.velocity_m_s * s.flight_path_angle_rad.sin() > 0.0;
-        let aero = self.environment.aerodynamics;
-        let air = Piece::at(
-            self.environment.atmosphere,
-            s.altitude_m,
-            climbing,
-            aero.reads_temperature(),
-        );
-        let mach_of = |y: &StateVector| {
-            let s = self.scaling.to_state(y);
-            s.velocity_m_s.abs() / air.ambient(s.altitude_m).speed_of_sound_m_s
-        };
-        let mach = mach_of(y);
-        // On a join: whether the Mach number rises, read along the derivative as a start on
-        // a watched root is ([`super::events::DEPARTURE_S`]), once.
-        let departure = std::cell::OnceCell::new();
-        let rising = || {
-            *departure.get_or_init(|| {
-                let mut f = StateVector::zeros();
-                self.dynamics(mode, t).vector_derivative(t, y, &mut f);
-                mach_of(&(y + f * super::events::DEPARTURE_S)) > mach
-            })
-        };
-        // The joins are the vehicle's and the phase's Mach schedule's nodes. Where the
-        // atmosphere is evaluated as it is (above 86 km), so are the aerodynamics and the
-        // schedule (whose nodes are then watched as they are: `watch::watch_list`).
-        let schedule_nodes = (self.schedule).map_or(&[][..], |p| {
-            crate::guidance::schedule::mach_nodes(p.schedule)
-        });
-        let mach_piece = if air.is_model_as_is() {
-            MachPiece::WHOLE
-        } else {
-            MachPiece::at(aero.mach_joins(), mach, rising).and(MachPiece::at(
-                schedule_nodes,
-                mach,
-                rising,
-            ))
-        };
-        Dynamics {
-            air,
-            mach_piece,
-            ..self.dynamics(mode, t)
         }
     }
 

@@ -32,51 +32,73 @@ enum Probe {
     Quantity { watched: Watched, value: f64 },
     /// A guidance switch function.
     Guidance(SwitchValue),
+    /// The commanded wing incidence minus a threshold, rad.
+    Incidence { value_rad: f64 },
 }
 
-/// The speed of sound at the last few altitudes a leg's watched Mach numbers were taken at.
-/// The ends of a leg's piece of the Mach range and a schedule's Mach nodes all read the
-/// Mach number of the same states (a step's end, and the probes of its rate), so each state's
-/// atmosphere is evaluated once, not once per watched Mach number. The values are the
-/// atmosphere's own, bit for bit.
-#[derive(Debug, Default)]
-pub struct SoundSpeeds {
-    /// (altitude, speed of sound) pairs, m and m/s; NaN altitudes are empty.
-    kept: Cell<[(f64, f64); SOUND_SPEEDS_KEPT]>,
-    /// The slot the next new altitude takes.
+/// The values a leg's watches share: the speed of sound at the last few altitudes its
+/// watched Mach numbers were taken at, and the guidance's incidence at the last few states
+/// its watched incidences were. The ends of a leg's pieces of the Mach and incidence ranges
+/// (and a schedule's Mach nodes) read the same states (a step's end, and the probes of its
+/// rate), so each state's atmosphere and incidence are evaluated once, not once per watch.
+/// The values are the models' own, bit for bit.
+#[derive(Default)]
+pub struct LegMemo {
+    sound_speeds: Recent<f64>,
+    incidences: Recent<(f64, StateVector)>,
+}
+
+impl LegMemo {
+    /// The speed of sound at `altitude_m` in `air`, m/s.
+    fn speed_of_sound(&self, air: &Piece, altitude_m: f64) -> f64 {
+        (self.sound_speeds).get(altitude_m, || air.ambient(altitude_m).speed_of_sound_m_s)
+    }
+
+    /// The incidence `dynamics` commands at (`t`, `y`), rad.
+    fn incidence(&self, dynamics: &Dynamics<'_>, t: f64, y: &StateVector) -> f64 {
+        self.incidences.get((t, *y), || dynamics.incidence(t, y))
+    }
+}
+
+/// The values of a function at its last [`RECENT`] arguments.
+struct Recent<K> {
+    kept: Cell<[Option<(K, f64)>; RECENT]>,
+    /// The slot the next new argument takes.
     next: Cell<usize>,
 }
 
-/// How many altitudes [`SoundSpeeds`] keeps: a step's start and end and their probes.
-const SOUND_SPEEDS_KEPT: usize = 4;
+/// How many arguments [`Recent`] keeps: a step's start and end and their probes.
+const RECENT: usize = 4;
 
-impl SoundSpeeds {
-    pub fn new() -> Self {
-        SoundSpeeds {
-            kept: Cell::new([(f64::NAN, 0.0); SOUND_SPEEDS_KEPT]),
+impl<K: Copy> Default for Recent<K> {
+    fn default() -> Self {
+        Recent {
+            kept: Cell::new([None; RECENT]),
             next: Cell::new(0),
         }
     }
+}
 
-    /// The speed of sound at `altitude_m` in `air`, m/s.
-    fn at(&self, air: &Piece, altitude_m: f64) -> f64 {
+impl<K: Copy + PartialEq> Recent<K> {
+    /// The value at `key`: a kept one, or `compute()`, then kept.
+    fn get(&self, key: K, compute: impl FnOnce() -> f64) -> f64 {
         let mut kept = self.kept.get();
-        if let Some(&(_, a)) = kept.iter().find(|(h, _)| *h == altitude_m) {
-            return a;
+        if let Some((_, v)) = kept.iter().flatten().find(|(k, _)| *k == key) {
+            return *v;
         }
-        let a = air.ambient(altitude_m).speed_of_sound_m_s;
+        let v = compute();
         let slot = self.next.get();
-        kept[slot] = (altitude_m, a);
+        kept[slot] = Some((key, v));
         self.kept.set(kept);
-        self.next.set((slot + 1) % SOUND_SPEEDS_KEPT);
-        a
+        self.next.set((slot + 1) % RECENT);
+        v
     }
 }
 
 /// One watched function of one leg.
 pub struct Watch<'a> {
     dynamics: &'a Dynamics<'a>,
-    sound_speeds: &'a SoundSpeeds,
+    memo: &'a LegMemo,
     probe: Probe,
     direction: Direction,
     pub role: Role,
@@ -97,7 +119,7 @@ impl EventFunction for Watch<'_> {
                     Watched::VerticalVelocity => s.velocity_m_s * s.flight_path_angle_rad.sin(),
                     Watched::FlightPathAngleMagnitude => s.flight_path_angle_rad.abs(),
                     Watched::Mach => {
-                        let sound = self.sound_speeds.at(&self.dynamics.air, s.altitude_m);
+                        let sound = (self.memo).speed_of_sound(&self.dynamics.air, s.altitude_m);
                         s.velocity_m_s.abs() / sound
                     }
                 };
@@ -107,23 +129,26 @@ impl EventFunction for Watch<'_> {
                 let (flight, _) = self.dynamics.flight(t, &s);
                 switch.value(&flight, self.dynamics.environment.aerodynamics)
             }
+            Probe::Incidence { value_rad } => self.memo.incidence(self.dynamics, t, y) - value_rad,
         }
     }
     fn direction(&self) -> Direction {
         self.direction
     }
     /// An end of the leg's piece of the atmosphere is watched for excursions on the step's
-    /// interpolant of the altitude; an end of its piece of the Mach range, on the cubic
-    /// Hermite interpolant of the Mach number from its values and rates at the step's ends
-    /// (the rate by a difference along the step's derivative there, 1e-3 of the step on).
+    /// interpolant of the altitude; an end of its piece of the Mach or incidence range, on
+    /// the cubic Hermite interpolant of the Mach number or incidence from its values and
+    /// rates at the step's ends (the rate by a difference along the step's derivative there,
+    /// 1e-3 of the step on).
     fn excursion(&self, a: StepEnd<'_>, b: StepEnd<'_>) -> Option<f64> {
-        let Probe::Quantity { watched, value } = self.probe else {
-            return None;
-        };
         if !self.continued {
             return None;
         }
-        if watched == Watched::Altitude {
+        if let Probe::Quantity {
+            watched: Watched::Altitude,
+            value,
+        } = self.probe
+        {
             return excursion(a, b, ALTITUDE_COMPONENT, value / LENGTH_SCALE_M);
         }
         let e = RATE_STEP * (b.0 - a.0);
@@ -139,18 +164,18 @@ impl EventFunction for Watch<'_> {
     /// A bound of the leg's piece of the atmosphere, or any other breakpoint, is a change of
     /// formulas, not an event anyone reads: a state up to [`BREAKPOINT_SETTLE_S`] past it
     /// will do, and up to [`MACH_JOIN_SETTLE_S`] past an end of the leg's piece of the Mach
-    /// range.
+    /// or incidence range.
     fn settle_within_s(&self) -> Option<f64> {
-        match (self.role, self.continued, self.probe) {
-            (
-                Role::Breakpoint,
-                true,
-                Probe::Quantity {
-                    watched: Watched::Mach,
-                    ..
-                },
-            ) => Some(MACH_JOIN_SETTLE_S),
-            (Role::Breakpoint, ..) => Some(BREAKPOINT_SETTLE_S),
+        let join = matches!(
+            self.probe,
+            Probe::Quantity {
+                watched: Watched::Mach,
+                ..
+            } | Probe::Incidence { .. }
+        );
+        match (self.role, self.continued && join) {
+            (Role::Breakpoint, true) => Some(MACH_JOIN_SETTLE_S),
+            (Role::Breakpoint, false) => Some(BREAKPOINT_SETTLE_S),
             _ => None,
         }
     }
@@ -185,16 +210,16 @@ const ALTITUDE_COMPONENT: usize = 1;
 /// are ends of its piece), the ends of the leg's piece of the Mach range
 /// and the bounds of its piece of the atmosphere's profile (the breakpoints it can cross
 /// first), in that order (the first of simultaneous crossings wins).
-/// The Mach numbers' atmosphere is taken from `sound_speeds`.
+/// The values several watches read are shared through `memo`.
 pub fn watch_list<'a>(
     phase: &Phase,
     switches: &[Switch],
     dynamics: &'a Dynamics<'a>,
-    sound_speeds: &'a SoundSpeeds,
+    memo: &'a LegMemo,
 ) -> Vec<Watch<'a>> {
     let quantity = |watched, value, direction, role| Watch {
         dynamics,
-        sound_speeds,
+        memo,
         probe: Probe::Quantity { watched, value },
         direction,
         role,
@@ -231,7 +256,7 @@ pub fn watch_list<'a>(
     }
     list.extend(switches.iter().map(|s| Watch {
         dynamics,
-        sound_speeds,
+        memo,
         probe: Probe::Guidance(s.value),
         direction: s.direction,
         role: Role::Switch(*s),
@@ -248,11 +273,20 @@ pub fn watch_list<'a>(
             .iter()
             .map(|&mach| quantity(Watched::Mach, mach, Direction::Either, Role::Breakpoint)),
     );
-    let continued = |watched, value| Watch {
+    let continued = |probe| Watch {
+        dynamics,
+        memo,
+        probe,
+        direction: Direction::Either,
+        role: Role::Breakpoint,
         continued: true,
-        ..quantity(watched, value, Direction::Either, Role::Breakpoint)
     };
-    list.extend((dynamics.mach_piece.ends()).map(|mach| continued(Watched::Mach, mach)));
-    list.extend((dynamics.air.bounds()).map(|altitude| continued(Watched::Altitude, altitude)));
+    let quantity_at = |watched| move |value| continued(Probe::Quantity { watched, value });
+    list.extend((dynamics.mach_piece.ends()).map(quantity_at(Watched::Mach)));
+    list.extend(
+        (dynamics.incidence_piece.ends())
+            .map(|value_rad| continued(Probe::Incidence { value_rad })),
+    );
+    list.extend((dynamics.air.bounds()).map(quantity_at(Watched::Altitude)));
     list
 }

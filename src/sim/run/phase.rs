@@ -15,7 +15,7 @@ use crate::sim::dynamics::{Dynamics, PhaseSchedule, State, StateVector};
 use crate::sim::events::crosses;
 use crate::sim::integrate::Leg;
 use crate::sim::record::{PhaseEnd, PhaseRecord, Sample};
-use crate::sim::watch::{Role, SoundSpeeds, watch_list};
+use crate::sim::watch::{LegMemo, Role, watch_list};
 
 /// Known times closer than this to the flight's time `t_s`, s, are reached at it: 64
 /// rounding errors of `t_s` (of 1 s below it), far below any step the integrator can take
@@ -127,8 +127,8 @@ impl Runner<'_> {
             Some((pitch_over, turn)) => pitch_over::switches(&pitch_over, turn, flight.mode),
             None => guidance::switches(&phase.guidance, flight.mode),
         };
-        let sound_speeds = SoundSpeeds::new();
-        let watch = watch_list(phase, &switches, &dynamics, &sound_speeds);
+        let memo = LegMemo::default();
+        let watch = watch_list(phase, &switches, &dynamics, &memo);
         let from = (flight.t, flight.y);
         let (leg, stop, location) =
             self.fly_leg(phase, &dynamics, from, (t_stop, flight.step_hint), &watch)?;
