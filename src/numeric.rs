@@ -18,15 +18,7 @@ pub fn cubic_hermite_basis(s: f64) -> [f64; 4] {
 /// Where `x` falls in `grid` (strictly increasing): index of the left node and the weight
 /// of the right one, with `x` clamped to the grid's ends (a NaN gives the first node).
 pub fn bracket(grid: &[f64], x: f64) -> (usize, f64) {
-    let n = grid.len();
-    if n < 2 || x <= grid[0] || x.is_nan() {
-        return (0, 0.0);
-    }
-    if x >= grid[n - 1] {
-        return (n - 2, 1.0);
-    }
-    let i = cell_of(grid, x);
-    (i, (x - grid[i]) / (grid[i + 1] - grid[i]))
+    bracket_in_cell(grid, x, x)
 }
 
 /// The cell of `grid` (strictly increasing, at least two nodes) that holds `x`, with
@@ -60,9 +52,6 @@ pub fn cell_of(grid: &[f64], x: f64) -> usize {
 /// above it). A leg locked to one cell of a piecewise-linear function
 /// ([`crate::aero::MachPiece`]) so never steps across a kink.
 pub fn bracket_in_cell(grid: &[f64], x: f64, branch: f64) -> (usize, f64) {
-    if branch == x {
-        return bracket(grid, x);
-    }
     let n = grid.len();
     if n < 2 || branch <= grid[0] || branch.is_nan() {
         return (0, 0.0);
