@@ -1,7 +1,9 @@
 //! The right-hand side allocates nothing: a counting global allocator counts the heap
 //! allocations made on this test's thread while the equations of motion are evaluated, for
 //! every guidance mode, with and without a burning segment, on the thesis's build-up and
-//! tabulated vehicles (the build-up evaluated exactly and from its table), across the speed range and both parts of the U.S. 1976 atmosphere
+//! tabulated vehicles (the build-up evaluated exactly and from its table; declared one- and
+//! two-dimensional tables, in one cell and over the whole range), across the speed range and
+//! both parts of the U.S. 1976 atmosphere
 //! (issue 13: a study runs millions of these calls).
 
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -134,17 +136,23 @@ fn evaluate_everywhere(sc: &Scenario) -> (u64, u64) {
         MachPiece::WHOLE,
         MachPiece::at(&[0.8, 1.0, 1.2, 1.25], 1.1, || true),
     ];
+    // The whole incidence range, and the cell of a declared table between 5 and 10 deg.
+    let incidence_pieces = [
+        IncidencePiece::WHOLE,
+        IncidencePiece::at(&[0.0, 5f64.to_radians(), 10f64.to_radians()], 0.1, || true),
+    ];
     let pass = |sum: &mut f64| -> u64 {
         let mut dy = StateVector::zeros();
         let mut evaluations = 0;
         for &mode in &modes {
             for &segment in &segments {
-                for (air, mach_piece) in airs.into_iter().zip(mach_pieces) {
+                let pieces = airs.into_iter().zip(mach_pieces).zip(incidence_pieces);
+                for ((air, mach_piece), incidence_piece) in pieces {
                     let dynamics = Dynamics {
                         environment,
                         air,
                         mach_piece,
-                        incidence_piece: IncidencePiece::WHOLE,
+                        incidence_piece,
                         mode,
                         segment,
                         scaling,
@@ -174,6 +182,7 @@ fn the_right_hand_side_makes_no_heap_allocation() {
         "scenarios/thesis/vertical-a-case-iii.yaml",
         "scenarios/thesis/horizontal-a-case-i.yaml",
         "bench/peer/dropped-sphere.yaml",
+        "tests/cases/coarse-tables-climb.yaml",
     ] {
         for evaluation in [Evaluation::Exact, Evaluation::Tabulated] {
             let mut sc = scenario(file);

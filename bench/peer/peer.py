@@ -30,9 +30,12 @@ max_lift_drag on tables, a glide on a Mach schedule of `inspect max-ld`'s incide
 (alpha_max where they reach it or where there is no induced drag) to impact. Its peer flies
 wingrange's legs: constant_flight_path_angle's mode switches and the ends of phases are
 terminal events; the schedule's Mach nodes, the atmosphere's breakpoints and the `looped`
-notice, where wingrange also ends a leg, are terminal events with restarts (neither side
-stops at the tables' own nodes). It prints the range at impact, the burnout velocity and,
-for scale, the range the build-up run flies.
+notice, where wingrange also ends a leg, are terminal events with restarts. wingrange
+also ends a leg at every node of the tables (in Mach, and in incidence while the guidance
+varies it), flying one cell at a time; the peer steps across those nodes, as scipy's user
+would, and its answer carries the error that costs (docs/performance.md, "Legs in one cell
+of a table"). It prints the range at impact, the burnout velocity and, for scale, the range
+the build-up run flies.
 """
 import bisect
 import json
