@@ -1,11 +1,13 @@
 //! Interior extrema located exactly: the maxima and minima a scenario's checks and records
 //! ask for, found between two accepted steps as the root of the quantity's time derivative.
 //!
-//! For a quantity q(y) (any column of a sample), dq/dt = grad q . f(y) is taken as the
-//! central difference of q along the flow, (q(y + h f) - q(y - h f)) / (2 h), with
+//! For a state component (altitude, range, velocity, flight-path angle, mass, impulse),
+//! dq/dt is that component of the equations of motion, f(y). For any other quantity q(y)
+//! (a column of a sample the forces give), dq/dt = grad q . f(y) is taken as the central
+//! difference of q along the flow, (q(y + h f) - q(y - h f)) / (2 h), with
 //! h = [`SLOPE_STEP_S`]: its truncation error is O(h^2 q''') and its round-off about
-//! eps |q| / h, so the root in time is off by that over |q''|, some 1e-8 s for a 100 km
-//! apogee, and the extremum's value by a term of second order in it. A sign change of dq/dt
+//! eps |q| / h, so the root in time is off by that over |q''|, and the extremum's value by
+//! a term of second order in it. A sign change of dq/dt
 //! between two steps (falling for a maximum, rising for a minimum) is located by
 //! [`locate_first`], with the method's own one-step interpolant, to 1e-10 s. The integration
 //! itself is not changed: the steps and the located events are the run's as before.
@@ -33,6 +35,17 @@ impl EventFunction for Slope<'_> {
     fn value(&self, t: f64, y: &StateVector) -> f64 {
         let mut f = StateVector::zeros();
         self.dynamics.vector_derivative(t, y, &mut f);
+        // The scaled state is linear in the physical one, so its rate converts as it does.
+        let rate = self.dynamics.scaling.to_state(&f);
+        match self.quantity {
+            QuantityName::Altitude => return rate.altitude_m,
+            QuantityName::Range => return rate.range_m,
+            QuantityName::Velocity => return rate.velocity_m_s,
+            QuantityName::FlightPathAngle => return rate.flight_path_angle_rad,
+            QuantityName::Mass => return rate.mass_kg,
+            QuantityName::TotalImpulse => return rate.impulse_n_s,
+            _ => {}
+        }
         let q = |h: f64| {
             Sample::observe(t + h, self.phase, &(y + f * h), self.dynamics).quantity(self.quantity)
         };
