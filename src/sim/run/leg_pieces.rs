@@ -12,7 +12,49 @@ use crate::sim::dynamics::{Dynamics, StateVector};
 use crate::sim::events::DEPARTURE_S;
 use std::cell::OnceCell;
 
+/// The pieces a leg flies in, with the time, state and mode they were chosen at: the pieces
+/// a located breakpoint's next leg departs into, chosen once for the breakpoint's switches
+/// and again for the leg ([`Runner::leg_dynamics_reusing`]).
+#[derive(Clone, Copy)]
+pub(super) struct LegPieces {
+    at: (f64, StateVector, Mode),
+    air: Piece,
+    mach: MachPiece,
+    incidence: IncidencePiece,
+}
+
+impl LegPieces {
+    /// The pieces of `dynamics`, chosen at (`t`, `y`).
+    pub(super) fn of(dynamics: &Dynamics<'_>, (t, y): (f64, &StateVector)) -> Self {
+        LegPieces {
+            at: (t, *y, dynamics.mode),
+            air: dynamics.air,
+            mach: dynamics.mach_piece,
+            incidence: dynamics.incidence_piece,
+        }
+    }
+}
+
 impl<'a> Runner<'a> {
+    /// [`Self::leg_dynamics`], with the pieces of `chosen` when they were chosen at the same
+    /// time, state and mode (the same pieces, without choosing them again).
+    pub(super) fn leg_dynamics_reusing(
+        &self,
+        mode: Mode,
+        (t, y): (f64, &StateVector),
+        chosen: Option<LegPieces>,
+    ) -> Dynamics<'a> {
+        match chosen {
+            Some(p) if p.at == (t, *y, mode) => Dynamics {
+                air: p.air,
+                mach_piece: p.mach,
+                incidence_piece: p.incidence,
+                ..self.dynamics(mode, t)
+            },
+            _ => self.leg_dynamics(mode, (t, y)),
+        }
+    }
+
     /// The right-hand side of a leg that starts at (`t`, `y`) in `mode`: in the piece of the
     /// atmosphere's profile the flight is in there, or departs into from a breakpoint, and in
     /// the pieces of the Mach and incidence ranges that hold its Mach number and incidence

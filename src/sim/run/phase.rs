@@ -6,6 +6,7 @@
 //! at the returned time and state; the phase's [`PhaseRecord`] carries the work of its legs
 //! and of its event location.
 
+use super::leg_pieces::LegPieces;
 use super::{
     LegStop, PITCH_OVER_DONE_RAD, PhaseLog, PitchingOver, Runner, SimError, enter, next_timed_stop,
 };
@@ -35,6 +36,8 @@ struct PhaseFlight {
     step_hint: Option<f64>,
     /// The known time last reached without a leg: the same one again means no progress.
     reached_without_leg: Option<f64>,
+    /// The pieces the next leg departs into, when a breakpoint has chosen them.
+    next_pieces: Option<LegPieces>,
     log: PhaseLog,
 }
 
@@ -87,6 +90,7 @@ impl Runner<'_> {
             pitching,
             step_hint: None,
             reached_without_leg: None,
+            next_pieces: None,
             log: PhaseLog::default(),
         })
     }
@@ -100,7 +104,8 @@ impl Runner<'_> {
         flight: &mut PhaseFlight,
     ) -> Result<Option<PhaseEnd>, Box<SimError>> {
         let phase = &self.sc.phases[k];
-        let dynamics = self.leg_dynamics(flight.mode, (flight.t, &flight.y));
+        let chosen = flight.next_pieces.take();
+        let dynamics = self.leg_dynamics_reusing(flight.mode, (flight.t, &flight.y), chosen);
         let (t_stop, timed) = next_timed_stop(self.engine, phase, start, flight.t);
         if t_stop - flight.t <= coincident_s(flight.t) {
             // Two known times a few rounding errors apart (a segment's end summed from
@@ -281,7 +286,10 @@ impl Runner<'_> {
         });
         match jumped {
             Some(switch) => self.take_switch(k, switch, flight),
-            None => Ok(()),
+            None => {
+                flight.next_pieces = Some(LegPieces::of(&after, (flight.t, &flight.y)));
+                Ok(())
+            }
         }
     }
 
