@@ -263,9 +263,10 @@ pub fn watch_list<'a>(
         continued: false,
     }));
     // A Mach schedule's nodes are the ends of the leg's piece of the Mach range, except
-    // where the leg flies the whole range (above 86 km): there they are watched as they are.
-    let whole_range = dynamics.mach_piece == crate::aero::MachPiece::WHOLE;
-    let mach_kinks = (dynamics.schedule.filter(|_| whole_range)).map_or(&[][..], |p| {
+    // where the atmosphere (and with it the aerodynamics and the schedule) is evaluated as it
+    // is, above 86 km (`run::leg_pieces`): there they are watched as they are.
+    let as_is = dynamics.air.is_model_as_is();
+    let mach_kinks = (dynamics.schedule.filter(|_| as_is)).map_or(&[][..], |p| {
         crate::guidance::schedule::mach_nodes(p.schedule)
     });
     list.extend(
