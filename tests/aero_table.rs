@@ -133,7 +133,7 @@ fn reynolds_dependent_friction_stays_exact_at_every_altitude() {
 }
 
 #[test]
-fn the_guidance_inverse_problems_agree_with_the_exact_search() {
+fn the_guidance_inverse_problems_agree_with_the_exact_build_up() {
     let wrap = |b: BuildUp| Aerodynamics {
         reference_area_m2: 1.0,
         model: AeroModel::BuildUp(Box::new(b)),
@@ -142,16 +142,24 @@ fn the_guidance_inverse_problems_agree_with_the_exact_search() {
     let tabulated = wrap(build_up('a', options(Evaluation::Tabulated)));
     for m in [0.5, 1.1, 1.7, 3.3, 6.8] {
         let c = FlightCondition::sea_level(m, 0.0);
-        let want = exact.incidence_for_lift(&c, 0.05, 0.5).unwrap();
-        let got = tabulated.incidence_for_lift(&c, 0.05, 0.5).unwrap();
+        let (exact, tabulated) = (exact.curves(&c), tabulated.curves(&c));
+        let want = exact.incidence_for_lift(0.05, 0.5).unwrap();
+        // The closed form gives the asked lift, and the drag there is the build-up's own.
+        assert!((exact.lift(want) - 0.05).abs() <= 1e-15, "M {m}: {want}");
+        let at = FlightCondition::sea_level(m, want);
+        let b = build_up('a', options(Evaluation::Exact));
+        let (cd, cl) = exact.coefficients(want);
+        let (cd_b, cl_b) = (b.drag(&at).total(), b.lift_at(&at));
+        assert!((cd - cd_b).abs() <= 1e-15 * cd_b && (cl - cl_b).abs() <= 1e-15 * cl_b);
+        let got = tabulated.incidence_for_lift(0.05, 0.5).unwrap();
         assert!(
             (got - want).abs() <= 1e-6 * want.abs(),
             "M {m}: {got} {want}"
         );
-        assert_eq!(tabulated.incidence_for_lift(&c, 50.0, 0.5), None);
+        assert_eq!(tabulated.incidence_for_lift(50.0, 0.5), None);
         let (want, got) = (
-            exact.alpha_for_max_lift_to_drag_unlimited(&c),
-            tabulated.alpha_for_max_lift_to_drag_unlimited(&c),
+            exact.alpha_for_max_lift_to_drag_unlimited(),
+            tabulated.alpha_for_max_lift_to_drag_unlimited(),
         );
         match (want, got) {
             (Some(w), Some(g)) => assert!((g - w).abs() <= 1e-6 * w, "M {m}: {g} {w}"),

@@ -27,7 +27,7 @@
 
 use super::base_pressure::BaseCorrelation;
 use super::buildup_table::{BuildUpTable, MachTerms};
-use super::{IncidencePiece, MachPiece};
+use super::{IncidenceCurves, IncidencePiece, LinearInIncidence, MachPiece};
 use super::{conical, friction, smooth};
 use crate::atmosphere::Ambient;
 use crate::geometry::{Geometry, Surface};
@@ -381,18 +381,30 @@ impl BuildUp {
     /// (C_D, C_L) on d^2 at `c`, as [`Self::evaluation`] asks: the component models, or
     /// the table (the exact models above its Mach range).
     pub fn coefficients(&self, c: &FlightCondition) -> (f64, f64) {
-        if let Some(found) = self.tabulated().and_then(|t| t.coefficients(self, c)) {
-            return found;
-        }
-        (self.drag(c).total(), self.lift_at(c))
+        IncidenceCurves::Linear(self.incidence_terms(c)).coefficients(c.alpha_rad)
     }
 
     /// C_L at `c`, as [`Self::coefficients`] gives it, without the drag.
     pub fn lift_coefficient(&self, c: &FlightCondition) -> f64 {
-        if let Some((_, cl)) = self.tabulated().and_then(|t| t.coefficients(self, c)) {
-            return cl;
+        IncidenceCurves::Linear(self.incidence_terms(c)).lift(c.alpha_rad)
+    }
+
+    /// C_D0, K and Lambda at `c` (its incidence ignored), from the table when the build-up
+    /// is evaluated from one and `c` is inside it, else from the component models.
+    pub fn incidence_terms(&self, c: &FlightCondition) -> LinearInIncidence {
+        self.tabulated()
+            .and_then(|t| t.incidence_terms(self, c))
+            .unwrap_or_else(|| self.exact_incidence_terms(c))
+    }
+
+    /// C_D0, K and Lambda at `c` from the component models (Sections IV-V), on d^2.
+    fn exact_incidence_terms(&self, c: &FlightCondition) -> LinearInIncidence {
+        let to_d2 = self.geometry.wing.map_or(0.0, |w| w.area_m2) / self.d2();
+        LinearInIncidence {
+            zero_lift: self.zero_lift_drag(c).zero_lift(),
+            induced_per_alpha2: self.induced_per_alpha2(c) * to_d2,
+            lift_per_alpha: self.wing_lift_slope_on(c.machs()) * to_d2,
         }
-        self.lift_at(c)
     }
 
     /// The vehicle's table if it is evaluated from one, built on first use (once per
@@ -497,6 +509,17 @@ impl BuildUp {
 
     /// Every drag component at `c`, on d^2 (Section IV).
     pub fn drag(&self, c: &FlightCondition) -> DragBreakdown {
+        let mut out = self.zero_lift_drag(c);
+        if let Some(w) = &self.geometry.wing {
+            out.wing_induced =
+                self.induced_per_alpha2(c) * c.alpha_rad * c.alpha_rad * w.area_m2 / self.d2();
+        }
+        out
+    }
+
+    /// Every drag component at `c` but the induced drag (none of them depends on the
+    /// incidence), on d^2.
+    fn zero_lift_drag(&self, c: &FlightCondition) -> DragBreakdown {
         let g = &self.geometry;
         let mut out = DragBreakdown {
             body_friction: self.friction_coefficient(c, g.body.length_m) * g.body.wetted_area_m2()
@@ -510,8 +533,6 @@ impl BuildUp {
         }
         if let Some(w) = &g.wing {
             (out.wing_friction, out.wing_wave) = self.surface_terms(w, c);
-            out.wing_induced =
-                self.induced_per_alpha2(c) * c.alpha_rad * c.alpha_rad * w.area_m2 / self.d2();
         }
         out
     }
@@ -574,19 +595,8 @@ impl BuildUp {
 
     /// [`Self::alpha_for_max_lift_to_drag`] without the alpha_max limit: sqrt(C_D0 / k').
     pub fn alpha_for_max_lift_to_drag_unlimited(&self, c: &FlightCondition) -> Option<f64> {
-        self.geometry.wing.as_ref()?;
-        let zero = FlightCondition {
-            alpha_rad: 0.0,
-            ..*c
-        };
-        let cd0 = self.drag(&zero).zero_lift();
-        // The induced drag at unit incidence, on d^2, without a second build-up.
-        let area = self.geometry.wing.map_or(0.0, |w| w.area_m2);
-        let k = self.induced_per_alpha2(c) * area / self.d2();
-        if k <= 0.0 {
-            return None;
-        }
-        Some((cd0 / k).sqrt())
+        IncidenceCurves::Linear(self.exact_incidence_terms(c))
+            .alpha_for_max_lift_to_drag_unlimited()
     }
 
     /// Maximum L/D at `c` (the incidence of [`Self::alpha_for_max_lift_to_drag`]).

@@ -27,6 +27,7 @@
 //! the exact build-up is evaluated. The measured error against the exact build-up is stated
 //! in docs/models.md and checked by `tests/aero_table.rs`.
 
+use super::LinearInIncidence;
 use super::buildup::{BuildUp, FlightCondition};
 
 /// Node spacing of the table in Mach number.
@@ -133,18 +134,20 @@ impl BuildUpTable {
         &self.nodes
     }
 
-    /// (C_D, C_L) on d^2 at `c` from the table, the friction of `b` added exactly when it
-    /// depends on the Reynolds number; `None` outside the table.
-    pub fn coefficients(&self, b: &BuildUp, c: &FlightCondition) -> Option<(f64, f64)> {
+    /// The build-up's terms at `c` from the table, the friction of `b` added exactly when
+    /// it depends on the Reynolds number; `None` outside the table.
+    pub fn incidence_terms(&self, b: &BuildUp, c: &FlightCondition) -> Option<LinearInIncidence> {
         let t = self.terms(c.mach, c.branch_mach)?;
-        let alpha = c.alpha_rad;
         let friction = if self.friction_exact {
             b.friction_drag(c)
         } else {
             0.0
         };
-        let cd = t.zero_lift + friction + t.induced_per_alpha2 * alpha * alpha;
-        Some((cd, t.lift_per_alpha * alpha))
+        Some(LinearInIncidence {
+            zero_lift: t.zero_lift + friction,
+            induced_per_alpha2: t.induced_per_alpha2,
+            lift_per_alpha: t.lift_per_alpha,
+        })
     }
 }
 

@@ -7,6 +7,7 @@ pub mod base_pressure;
 pub mod buildup;
 pub mod buildup_table;
 pub mod conical;
+mod curves;
 pub mod friction;
 pub mod mach_piece;
 pub mod mach_series;
@@ -16,6 +17,7 @@ mod table;
 
 pub use buildup::{BuildUp, Evaluation, FlightCondition};
 pub use buildup_table::BuildUpTable;
+pub use curves::{IncidenceCurves, LinearInIncidence, NO_FORCES};
 pub use mach_piece::{IncidencePiece, MachPiece};
 pub use table::{CoefficientTable, DeclaredTables};
 
@@ -78,65 +80,22 @@ impl Aerodynamics {
 
     /// (C_D, C_L) on the reference area at flight condition `c`.
     pub fn coefficients(&self, c: &FlightCondition) -> (f64, f64) {
-        match &self.model {
-            AeroModel::Tables(t) => {
-                let value = |t: &CoefficientTable| t.value_in_cell(c.machs(), c.incidences());
-                (
-                    t.drag.as_ref().map_or(0.0, value),
-                    t.lift.as_ref().map_or(0.0, value),
-                )
-            }
-            AeroModel::BuildUp(b) => b.coefficients(c),
-        }
+        self.curves(c).coefficients(c.alpha_rad)
     }
 
-    /// C_L on the reference area at flight condition `c`: the second of
-    /// [`Self::coefficients`], without the drag (the incidence search reads only the lift).
-    pub fn lift_coefficient(&self, c: &FlightCondition) -> f64 {
+    /// C_D and C_L as functions of the incidence at flight condition `c` (whose incidence is
+    /// ignored): the build-up's terms that do not depend on it evaluated once. A tabulated
+    /// build-up reads them from its table (the friction added exactly when it depends on
+    /// the Reynolds number), and outside the table from the component models.
+    #[inline]
+    pub fn curves(&self, c: &FlightCondition) -> IncidenceCurves<'_> {
         match &self.model {
-            AeroModel::Tables(t) => t
-                .lift
-                .as_ref()
-                .map_or(0.0, |t| t.value_in_cell(c.machs(), c.incidences())),
-            AeroModel::BuildUp(b) => b.lift_coefficient(c),
-        }
-    }
-
-    /// The wing incidence, rad, at which C_L = `cl` at flight condition `c` (whose incidence is
-    /// ignored), searched in [-`limit`, `limit`]. C_L is taken to increase with incidence (the
-    /// build-up's is linear, Section V, so the first secant step is exact; a table's is
-    /// piecewise linear). `None` when no incidence in the range gives `cl`.
-    /// A tabulated build-up solves it in closed form: alpha = C_L / Lambda(M).
-    pub fn incidence_for_lift(&self, c: &FlightCondition, cl: f64, limit: f64) -> Option<f64> {
-        if let Some(t) = self.table_terms(c).filter(|t| t.lift_per_alpha > 0.0) {
-            let alpha = cl / t.lift_per_alpha;
-            return (alpha.abs() <= limit).then_some(alpha);
-        }
-        let gap = |alpha_rad: f64| self.lift_coefficient(&FlightCondition { alpha_rad, ..*c }) - cl;
-        let at_zero = gap(0.0);
-        let (lo, hi, g_lo, g_hi) = if at_zero <= 0.0 {
-            (0.0, limit, at_zero, gap(limit))
-        } else {
-            (-limit, 0.0, gap(-limit), at_zero)
-        };
-        if g_lo.signum() == g_hi.signum() && g_lo != 0.0 && g_hi != 0.0 {
-            return None;
-        }
-        // The ends' values are known: the search evaluates only inside the bracket.
-        let known = |alpha: f64| match alpha {
-            a if a == lo => g_lo,
-            a if a == hi => g_hi,
-            a => gap(a),
-        };
-        crate::numeric::illinois(known, (lo, hi), INCIDENCE_TOLERANCE_RAD)
-    }
-
-    /// The tabulated build-up's Mach terms at `c`, when the model is one and `c` is inside
-    /// its table.
-    fn table_terms(&self, c: &FlightCondition) -> Option<buildup_table::MachTerms> {
-        match &self.model {
-            AeroModel::BuildUp(b) => b.tabulated()?.terms(c.mach, c.branch_mach),
-            AeroModel::Tables(_) => None,
+            AeroModel::Tables(tables) => IncidenceCurves::Tables {
+                tables,
+                machs: c.machs(),
+                incidence_piece: c.incidence_piece,
+            },
+            AeroModel::BuildUp(b) => IncidenceCurves::Linear(b.incidence_terms(c)),
         }
     }
 
@@ -159,28 +118,6 @@ impl Aerodynamics {
                 .filter_map(|(name, t)| t.as_ref().map(|t| (name, t.described())))
                 .collect(),
             AeroModel::BuildUp(b) => b.sources(),
-        }
-    }
-
-    /// The incidence of maximum L/D at `c` without the alpha_max limit (Section V's
-    /// C_D0 = C_Di); `None` for tables or where there is no induced drag (subsonic).
-    /// A tabulated build-up gives sqrt(C_D0 / K) from its table.
-    pub fn alpha_for_max_lift_to_drag_unlimited(&self, c: &FlightCondition) -> Option<f64> {
-        match &self.model {
-            AeroModel::BuildUp(b) => match (b.tabulated(), self.table_terms(c)) {
-                (Some(table), Some(t)) => {
-                    let friction = if table.friction_exact {
-                        b.friction_drag(c)
-                    } else {
-                        0.0
-                    };
-                    let k = t.induced_per_alpha2;
-                    (b.geometry.wing.is_some() && k > 0.0)
-                        .then(|| ((t.zero_lift + friction) / k).sqrt())
-                }
-                _ => b.alpha_for_max_lift_to_drag_unlimited(c),
-            },
-            AeroModel::Tables(_) => None,
         }
     }
 

@@ -12,23 +12,18 @@
 //! +/-alpha_max -> (theta back at the commanded angle: `lift_recovered`) -> `HoldFlightPath`.
 
 use super::{Flight, Mode, Switch, SwitchValue, ToMode};
-use crate::aero::Aerodynamics;
 use crate::scenario::{Direction, event_names};
 
 /// The events this law records.
 pub const EVENTS: &[&str] = &[event_names::LIFT_LIMITED, event_names::LIFT_RECOVERED];
 
 /// Hold the path if the wing can, else start at alpha_max (`lift_limited` at entry).
-pub fn initial_mode(
-    alpha_max_rad: f64,
-    flight: &Flight,
-    aero: &Aerodynamics,
-) -> (Mode, Option<&'static str>) {
+pub fn initial_mode(alpha_max_rad: f64, flight: &Flight) -> (Mode, Option<&'static str>) {
     let hold = Mode::HoldFlightPath;
-    if hold.incidence(flight, aero).abs() <= alpha_max_rad {
+    if hold.incidence(flight).abs() <= alpha_max_rad {
         (hold, None)
     } else {
-        let limited = super::alpha_max_on_side_of(hold, alpha_max_rad, flight, aero);
+        let limited = super::alpha_max_on_side_of(hold, alpha_max_rad, flight);
         (limited, Some(EVENTS[0]))
     }
 }

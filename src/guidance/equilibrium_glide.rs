@@ -16,7 +16,6 @@
 //! theta_g = -atan(1/(L/D)max); the scenario states theta_g.
 
 use super::{Flight, Mode, Switch, SwitchValue, ToMode, constant_flight_path_angle};
-use crate::aero::Aerodynamics;
 use crate::scenario::{Direction, event_names};
 
 /// Within this of the glide angle, rad, the glide has begun.
@@ -31,7 +30,6 @@ pub fn initial_mode(
     theta_rad: f64,
     alpha_max_rad: f64,
     flight: &Flight,
-    aero: &Aerodynamics,
 ) -> (Mode, Option<&'static str>) {
     let gap = flight.flight_path_angle_rad - theta_rad;
     if gap > ON_ANGLE_RAD {
@@ -42,7 +40,7 @@ pub fn initial_mode(
         };
         (pull_up, Some(event_names::LIFT_LIMITED))
     } else {
-        constant_flight_path_angle::initial_mode(alpha_max_rad, flight, aero)
+        constant_flight_path_angle::initial_mode(alpha_max_rad, flight)
     }
 }
 

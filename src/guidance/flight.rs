@@ -1,14 +1,13 @@
 //! The flight condition a guidance law reads: what it needs to command an incidence.
 
-use crate::aero::{Aerodynamics, FlightCondition};
+use crate::aero::IncidenceCurves;
 
 use super::UNREACHABLE_INCIDENCE_RAD;
 
 /// The vehicle's flight condition at one instant, SI.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Flight {
-    /// Mach and Reynolds numbers (its incidence is not used).
-    pub condition: FlightCondition,
+#[derive(Debug, Clone, Copy)]
+pub struct Flight<'a> {
+    pub mach: f64,
     pub dynamic_pressure_pa: f64,
     pub reference_area_m2: f64,
     pub mass_kg: f64,
@@ -20,11 +19,15 @@ pub struct Flight {
     pub flight_path_angle_rad: f64,
     /// Turn rate of the local horizontal, V cos(theta) / (R + y), rad/s (0 on a flat Earth).
     pub horizon_turn_rate_rad_s: f64,
+    /// The vehicle's C_D and C_L as functions of the incidence at this flight condition
+    /// (Mach and Reynolds numbers; [`crate::aero::NO_FORCES`] where there is no dynamic
+    /// pressure).
+    pub aero: IncidenceCurves<'a>,
     /// The angle the phase's schedule gives now (incidence or attitude), rad; 0 without one.
     pub scheduled_angle_rad: f64,
 }
 
-impl Flight {
+impl Flight<'_> {
     /// The lift that makes dtheta/dt = 0, N. From Section VII's normal equation with the
     /// round-Earth term, V dtheta/dt = L/m - g cos(theta) + V^2 cos(theta)/(R + y):
     /// L = m (g cos(theta) - V (V cos(theta)/(R + y))); on a flat Earth L = W cos(theta),
@@ -43,13 +46,14 @@ impl Flight {
 
     /// The incidence giving lift `lift_n`, rad; [`UNREACHABLE_INCIDENCE_RAD`] (with the sign
     /// of the lift) where no incidence up to it does (no air, or too little).
-    pub fn incidence_for_lift(&self, aero: &Aerodynamics, lift_n: f64) -> f64 {
+    pub fn incidence_for_lift(&self, lift_n: f64) -> f64 {
         let per_cl = self.dynamic_pressure_pa * self.reference_area_m2;
         let unreachable = UNREACHABLE_INCIDENCE_RAD.copysign(lift_n);
         if per_cl <= 0.0 {
             return unreachable;
         }
-        aero.incidence_for_lift(&self.condition, lift_n / per_cl, UNREACHABLE_INCIDENCE_RAD)
+        (self.aero)
+            .incidence_for_lift(lift_n / per_cl, UNREACHABLE_INCIDENCE_RAD)
             .unwrap_or(unreachable)
     }
 }

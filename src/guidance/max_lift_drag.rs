@@ -10,7 +10,6 @@
 //! induced drag (Section IV), so maximum L/D is at alpha_max there.
 
 use super::{Flight, Mode, Switch, SwitchValue, ToMode};
-use crate::aero::Aerodynamics;
 use crate::scenario::{Direction, event_names};
 
 /// The events this law records (the last two only with a load-factor limit).
@@ -40,12 +39,11 @@ pub fn initial_mode(
     alpha_max_rad: f64,
     max_load_factor: Option<f64>,
     flight: &Flight,
-    aero: &Aerodynamics,
 ) -> (Mode, Option<&'static str>) {
     let mut best = Mode::MaxLiftDrag;
-    let mut smallest = best.incidence(flight, aero);
+    let mut smallest = best.incidence(flight);
     for m in candidates(alpha_max_rad, max_load_factor) {
-        let alpha = m.incidence(flight, aero);
+        let alpha = m.incidence(flight);
         if alpha < smallest {
             (best, smallest) = (m, alpha);
         }

@@ -28,7 +28,6 @@ pub mod schedule;
 
 pub use flight::Flight;
 
-use crate::aero::Aerodynamics;
 use crate::scenario::{Direction, GuidanceLaw};
 
 /// An incidence that no wing reaches, rad: what a mode commands where no incidence gives the
@@ -59,22 +58,22 @@ pub enum Mode {
 
 impl Mode {
     /// The incidence this mode commands at `flight`, rad.
-    pub fn incidence(&self, flight: &Flight, aero: &Aerodynamics) -> f64 {
+    pub fn incidence(&self, flight: &Flight) -> f64 {
         match *self {
             Mode::Vertical => 0.0,
             Mode::Fixed { alpha_rad } => alpha_rad,
-            Mode::HoldFlightPath => flight.incidence_for_lift(aero, flight.lift_to_hold_path_n()),
-            Mode::MaxLiftDrag if flight.dynamic_pressure_pa > 0.0 => aero
-                .alpha_for_max_lift_to_drag_unlimited(&flight.condition)
+            Mode::HoldFlightPath => flight.incidence_for_lift(flight.lift_to_hold_path_n()),
+            Mode::MaxLiftDrag if flight.dynamic_pressure_pa > 0.0 => (flight.aero)
+                .alpha_for_max_lift_to_drag_unlimited()
                 .map_or(UNREACHABLE_INCIDENCE_RAD, |a| {
                     a.min(UNREACHABLE_INCIDENCE_RAD)
                 }),
             Mode::MaxLiftDrag => UNREACHABLE_INCIDENCE_RAD,
             Mode::LoadLimited { load_factor } => {
-                flight.incidence_for_lift(aero, load_factor * flight.mass_kg * flight.g0_m_s2)
+                flight.incidence_for_lift(load_factor * flight.mass_kg * flight.g0_m_s2)
             }
             Mode::TurnAtRate { rate_rad_s } => {
-                flight.incidence_for_lift(aero, flight.lift_for_turn_rate_n(rate_rad_s))
+                flight.incidence_for_lift(flight.lift_for_turn_rate_n(rate_rad_s))
             }
             Mode::Scheduled => flight.scheduled_angle_rad,
             Mode::Attitude => flight.scheduled_angle_rad - flight.flight_path_angle_rad,
@@ -124,13 +123,11 @@ pub enum SwitchValue {
 }
 
 impl SwitchValue {
-    pub fn value(&self, flight: &Flight, aero: &Aerodynamics) -> f64 {
+    pub fn value(&self, flight: &Flight) -> f64 {
         match *self {
-            SwitchValue::IncidenceGap { to, from } => {
-                to.incidence(flight, aero) - from.incidence(flight, aero)
-            }
+            SwitchValue::IncidenceGap { to, from } => to.incidence(flight) - from.incidence(flight),
             SwitchValue::IncidenceOverLimit { from, limit_rad } => {
-                from.incidence(flight, aero).abs() - limit_rad
+                from.incidence(flight).abs() - limit_rad
             }
             SwitchValue::FlightPathAngle { target_rad } => {
                 flight.flight_path_angle_rad - target_rad
@@ -161,45 +158,28 @@ pub enum ToMode {
 impl ToMode {
     /// The mode entered at `flight` in a phase flown under `law`, and the event of a limited
     /// start of that law (see [`initial_mode`]).
-    pub fn resolve(
-        &self,
-        law: &GuidanceLaw,
-        flight: &Flight,
-        aero: &Aerodynamics,
-    ) -> (Mode, Option<&'static str>) {
+    pub fn resolve(&self, law: &GuidanceLaw, flight: &Flight) -> (Mode, Option<&'static str>) {
         match *self {
             ToMode::Mode(m) => (m, None),
             ToMode::AlphaMaxOnSideOf {
                 from,
                 alpha_max_rad,
-            } => (
-                alpha_max_on_side_of(from, alpha_max_rad, flight, aero),
-                None,
-            ),
-            ToMode::PhaseLaw => initial_mode(law, flight, aero),
+            } => (alpha_max_on_side_of(from, alpha_max_rad, flight), None),
+            ToMode::PhaseLaw => initial_mode(law, flight),
         }
     }
 }
 
 /// The wing at +/-`alpha_max_rad`, on the side of the incidence `from` commands at `flight`.
-pub fn alpha_max_on_side_of(
-    from: Mode,
-    alpha_max_rad: f64,
-    flight: &Flight,
-    aero: &Aerodynamics,
-) -> Mode {
+pub fn alpha_max_on_side_of(from: Mode, alpha_max_rad: f64, flight: &Flight) -> Mode {
     Mode::Fixed {
-        alpha_rad: alpha_max_rad.copysign(from.incidence(flight, aero)),
+        alpha_rad: alpha_max_rad.copysign(from.incidence(flight)),
     }
 }
 
 /// The mode `law` starts a phase in at `flight`, and the event name if that start is itself
 /// a limited state (a climb that cannot hold its angle from the start).
-pub fn initial_mode(
-    law: &GuidanceLaw,
-    flight: &Flight,
-    aero: &Aerodynamics,
-) -> (Mode, Option<&'static str>) {
+pub fn initial_mode(law: &GuidanceLaw, flight: &Flight) -> (Mode, Option<&'static str>) {
     match *law {
         GuidanceLaw::IncidenceSchedule(_) => (Mode::Scheduled, None),
         GuidanceLaw::PitchProgram(_) => (Mode::Attitude, None),
@@ -207,16 +187,16 @@ pub fn initial_mode(
         GuidanceLaw::Ballistic => (Mode::Fixed { alpha_rad: 0.0 }, None),
         GuidanceLaw::ConstantIncidence { alpha_rad } => (Mode::Fixed { alpha_rad }, None),
         GuidanceLaw::ConstantFlightPathAngle { alpha_max_rad, .. } => {
-            constant_flight_path_angle::initial_mode(alpha_max_rad, flight, aero)
+            constant_flight_path_angle::initial_mode(alpha_max_rad, flight)
         }
         GuidanceLaw::MaxLiftDrag {
             alpha_max_rad,
             max_load_factor,
-        } => max_lift_drag::initial_mode(alpha_max_rad, max_load_factor, flight, aero),
+        } => max_lift_drag::initial_mode(alpha_max_rad, max_load_factor, flight),
         GuidanceLaw::EquilibriumGlide {
             theta_rad,
             alpha_max_rad,
-        } => equilibrium_glide::initial_mode(theta_rad, alpha_max_rad, flight, aero),
+        } => equilibrium_glide::initial_mode(theta_rad, alpha_max_rad, flight),
     }
 }
 

@@ -11,7 +11,6 @@
 //! is what assumption 1 hides.
 
 use super::{Flight, Mode, Switch, SwitchValue, ToMode};
-use crate::aero::Aerodynamics;
 use crate::scenario::{Direction, PitchOver, TurnRate, event_names};
 
 /// The turning mode of `pitch_over` entered at flight-path angle `theta_rad`: signed
@@ -41,12 +40,11 @@ pub fn initial_mode(
     pitch_over: &PitchOver,
     turn: Mode,
     flight: &Flight,
-    aero: &Aerodynamics,
 ) -> (Mode, Option<&'static str>) {
-    if turn.incidence(flight, aero).abs() <= pitch_over.alpha_max_rad {
+    if turn.incidence(flight).abs() <= pitch_over.alpha_max_rad {
         return (turn, None);
     }
-    let limited = super::alpha_max_on_side_of(turn, pitch_over.alpha_max_rad, flight, aero);
+    let limited = super::alpha_max_on_side_of(turn, pitch_over.alpha_max_rad, flight);
     (limited, Some(event_names::LIFT_LIMITED))
 }
 

@@ -228,6 +228,7 @@ pub struct DenseStep {
 }
 
 /// sum_j k_j (w_j `scale`) over the nonzero weights `w` (zip: as many terms as the shorter).
+#[inline(always)]
 fn weighted_sum(k: &[StateVector], w: &[f64], scale: f64) -> StateVector {
     (k.iter().zip(w))
         .filter(|(_, wj)| **wj != 0.0)

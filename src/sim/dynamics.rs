@@ -17,7 +17,7 @@
 //! In a vertical phase theta is held at +/-90 deg and V is the signed speed along the
 //! vertical: dV/dt = (F - D sign V)/m - g, dtheta/dt = 0, dx/dt = 0, dy/dt = V.
 
-use crate::aero::{Aerodynamics, FlightCondition, IncidencePiece, MachPiece};
+use crate::aero::{Aerodynamics, FlightCondition, IncidencePiece, MachPiece, NO_FORCES};
 use crate::atmosphere::{Ambient, AtmosphereModel, Piece};
 use crate::earth::Earth;
 use crate::guidance::{Flight, Mode};
@@ -127,7 +127,7 @@ pub struct Dynamics<'a> {
     pub schedule: Option<PhaseSchedule<'a>>,
 }
 
-impl Dynamics<'_> {
+impl<'a> Dynamics<'a> {
     /// Whether the right-hand side reads the time, not only the state: a schedule of more
     /// than one node in time since the phase began (a pitch program or an incidence schedule
     /// by `elapsed`; one node is a constant).
@@ -138,7 +138,8 @@ impl Dynamics<'_> {
     }
 
     /// The flight condition guidance reads at time `t`, state `s`, with the ambient air.
-    pub fn flight(&self, t: f64, s: &State) -> (Flight, Ambient) {
+    #[inline]
+    pub fn flight(&self, t: f64, s: &State) -> (Flight<'a>, Ambient) {
         let env = &self.environment;
         let ambient = self.air.ambient(s.altitude_m);
         let speed = s.velocity_m_s.abs();
@@ -147,9 +148,15 @@ impl Dynamics<'_> {
         let condition = FlightCondition::in_air(mach, 0.0, &ambient)
             .in_piece(self.mach_piece)
             .in_incidence_piece(self.incidence_piece);
+        let dynamic_pressure_pa = 0.5 * ambient.density_kg_m3 * speed * speed;
         let flight = Flight {
-            condition,
-            dynamic_pressure_pa: 0.5 * ambient.density_kg_m3 * speed * speed,
+            mach,
+            dynamic_pressure_pa,
+            aero: if dynamic_pressure_pa > 0.0 {
+                env.aerodynamics.curves(&condition)
+            } else {
+                NO_FORCES
+            },
             reference_area_m2: env.aerodynamics.reference_area_m2,
             mass_kg: s.mass_kg,
             gravity_m_s2: env.earth.gravity(s.altitude_m),
@@ -171,7 +178,7 @@ impl Dynamics<'_> {
     /// rad.
     pub fn incidence(&self, t: f64, y: &StateVector) -> f64 {
         let (flight, _) = self.flight(t, &self.scaling.to_state(y));
-        self.mode.incidence(&flight, self.environment.aerodynamics)
+        self.mode.incidence(&flight)
     }
 
     /// Thrust, aerodynamic forces and gravity at time `t`, state `s`.
@@ -179,12 +186,9 @@ impl Dynamics<'_> {
         let env = &self.environment;
         let (flight, ambient) = self.flight(t, s);
         let q = flight.dynamic_pressure_pa;
-        let alpha = self.mode.incidence(&flight, env.aerodynamics);
+        let alpha = self.mode.incidence(&flight);
         let (cd, cl) = if q > 0.0 {
-            env.aerodynamics.coefficients(&FlightCondition {
-                alpha_rad: alpha,
-                ..flight.condition
-            })
+            flight.aero.coefficients(alpha)
         } else {
             (0.0, 0.0)
         };
@@ -201,7 +205,7 @@ impl Dynamics<'_> {
             None => (0.0, 0.0),
         };
         Forces {
-            mach: flight.condition.mach,
+            mach: flight.mach,
             dynamic_pressure_pa: q,
             thrust_n,
             drag_n: cd * q * area,

@@ -389,10 +389,9 @@ impl<'a> Runner<'a> {
         let law = &self.sc.phases[k].guidance;
         let probe = self.dynamics(Mode::Vertical, t);
         let (flight, _) = probe.flight(t, &self.scaling.to_state(y));
-        let aero = self.environment.aerodynamics;
         let (mode, event) = match pitching {
-            Some((pitch_over, turn)) => pitch_over::initial_mode(&pitch_over, turn, &flight, aero),
-            None => guidance::initial_mode(law, &flight, aero),
+            Some((pitch_over, turn)) => pitch_over::initial_mode(&pitch_over, turn, &flight),
+            None => guidance::initial_mode(law, &flight),
         };
         if let Some(event) = event {
             let sample = Sample::observe(t, k, y, &self.dynamics(mode, t));
@@ -413,8 +412,7 @@ impl<'a> Runner<'a> {
         let probe = self.dynamics(Mode::Vertical, t);
         let state = self.scaling.to_state(y);
         let (flight, _) = probe.flight(t, &state);
-        let aero = self.environment.aerodynamics;
-        let (mode, limited) = switch.to.resolve(&phase.guidance, &flight, aero);
+        let (mode, limited) = switch.to.resolve(&phase.guidance, &flight);
         if let Some(event) = limited {
             let sample = Sample::observe(t, k, y, &self.dynamics(mode, t));
             self.push_phase_event(k, event, sample);
@@ -568,11 +566,7 @@ pub fn simulate(sc: &Scenario) -> Result<Trajectory, Box<SimError>> {
             phase_start_s: 0.0,
         });
     let (flight, _) = runner.dynamics(Mode::Vertical, 0.0).flight(0.0, &state);
-    let (first_mode, _) = guidance::initial_mode(
-        &sc.phases[0].guidance,
-        &flight,
-        runner.environment.aerodynamics,
-    );
+    let (first_mode, _) = guidance::initial_mode(&sc.phases[0].guidance, &flight);
     let launch_dynamics = runner.dynamics(first_mode, 0.0);
     let launch = Sample::observe(0.0, 0, &launch_vector, &launch_dynamics);
     runner.push_sample(launch);

@@ -127,7 +127,7 @@ impl EventFunction for Watch<'_> {
             }
             Probe::Guidance(switch) => {
                 let (flight, _) = self.dynamics.flight(t, &s);
-                switch.value(&flight, self.dynamics.environment.aerodynamics)
+                switch.value(&flight)
             }
             Probe::Incidence { value_rad } => self.memo.incidence(self.dynamics, t, y) - value_rad,
         }

@@ -274,9 +274,8 @@ impl Runner<'_> {
     ) -> Result<(), Box<SimError>> {
         let after = self.leg_dynamics(flight.mode, (flight.t, &flight.y));
         let s = self.scaling.to_state(&flight.y);
-        let aero = self.environment.aerodynamics;
         let value =
-            |d: &Dynamics<'_>, switch: &Switch| switch.value.value(&d.flight(flight.t, &s).0, aero);
+            |d: &Dynamics<'_>, switch: &Switch| switch.value.value(&d.flight(flight.t, &s).0);
         let jumped = switches.iter().find(|switch| {
             crosses(
                 value(before, switch),
