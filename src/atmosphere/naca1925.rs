@@ -79,18 +79,37 @@ pub fn naca1925(altitude_m: f64) -> Ambient {
 /// altitude `z` (m), continued past the layer's end when `z` lies outside it (what a leg of
 /// integration that started in that layer evaluates; see `sim::watch`).
 pub fn naca1925_layer(z: f64, isothermal: bool) -> Ambient {
-    let (t, p) = if isothermal {
+    let t = layer_temperature(z, isothermal);
+    let p = if isothermal {
         let p_t = P0_PA * (T_ISOTHERMAL_K / T0_K).powf(1.0 / N_EXPONENT);
         let h = R_AIR * T_ISOTHERMAL_K / G0_M_S2;
-        (T_ISOTHERMAL_K, p_t * (-(z - Z_ISOTHERMAL_M) / h).exp())
+        p_t * (-(z - Z_ISOTHERMAL_M) / h).exp()
     } else {
-        let t = T0_K - LAPSE_K_M * z;
-        (t, P0_PA * (t / T0_K).powf(1.0 / N_EXPONENT))
+        P0_PA * (t / T0_K).powf(1.0 / N_EXPONENT)
     };
     Ambient {
         temperature_k: t,
         pressure_pa: p,
         density_kg_m3: p / (R_AIR * t),
-        speed_of_sound_m_s: (GAMMA * R_AIR * t).sqrt(),
+        speed_of_sound_m_s: speed_of_sound(t),
     }
+}
+
+/// The speed of sound of [`naca1925_layer`] at `z`, m/s, without the pressure.
+pub fn naca1925_layer_speed_of_sound(z: f64, isothermal: bool) -> f64 {
+    speed_of_sound(layer_temperature(z, isothermal))
+}
+
+/// The temperature of the troposphere's formula or of the isothermal layer at `z`, K.
+fn layer_temperature(z: f64, isothermal: bool) -> f64 {
+    if isothermal {
+        T_ISOTHERMAL_K
+    } else {
+        T0_K - LAPSE_K_M * z
+    }
+}
+
+/// a = sqrt(gamma R T), m/s.
+fn speed_of_sound(t: f64) -> f64 {
+    (GAMMA * R_AIR * t).sqrt()
 }

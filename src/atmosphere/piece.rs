@@ -18,7 +18,7 @@
 //! crosses it, which the event search then cuts at the crossing) it is the continuation.
 
 use super::AtmosphereModel;
-use super::naca1925::{Z_ISOTHERMAL_M, naca1925_layer};
+use super::naca1925::{Z_ISOTHERMAL_M, naca1925_layer, naca1925_layer_speed_of_sound};
 use super::us1976_lower::{self, WeightPiece};
 use super::{Ambient, us1976_tables};
 use std::sync::OnceLock;
@@ -134,6 +134,22 @@ impl Piece {
             _ => self.model.ambient(altitude_m),
         }
     }
+
+    /// The speed of sound of [`Self::ambient`], m/s, without the pressure and density
+    /// where the piece's formulas give it alone (what a watch of the Mach number reads).
+    pub fn speed_of_sound(&self, altitude_m: f64) -> f64 {
+        let near = altitude_m >= self.lower_m - CONTINUATION_M
+            && altitude_m <= self.upper_m + CONTINUATION_M;
+        match self.formulas {
+            Formulas::Us1976Lower { layer, .. } if near => {
+                us1976_lower::speed_of_sound_on(altitude_m, layer)
+            }
+            Formulas::Naca1925 { isothermal } if near => {
+                naca1925_layer_speed_of_sound(altitude_m, isothermal)
+            }
+            _ => self.model.ambient(altitude_m).speed_of_sound_m_s,
+        }
+    }
 }
 
 /// [`AtmosphereModel::breakpoints_read_m`], built once per process for each model and
@@ -201,6 +217,27 @@ mod tests {
                     a == b || (a.speed_of_sound_m_s.is_nan() && b.speed_of_sound_m_s.is_nan()),
                     "{model:?} at {z} m: {a:?} against {b:?}"
                 );
+            }
+        }
+    }
+
+    /// A piece's speed of sound alone is its ambient state's, bit for bit, inside the piece,
+    /// over its continuation and beyond it (where the model itself answers).
+    #[test]
+    fn the_speed_of_sound_alone_is_the_ambient_states() {
+        for (model, temperature_read) in MODELS.into_iter().flat_map(|m| [(m, true), (m, false)]) {
+            for start in [1_000.0, 15_000.0, 50_000.0, 84_000.0, 120_000.0] {
+                let piece = Piece::at(model, start, true, temperature_read);
+                for k in 0..=600 {
+                    let z = -2_000.0 + 250.0 * k as f64;
+                    let (alone, ambient) =
+                        (piece.speed_of_sound(z), piece.ambient(z).speed_of_sound_m_s);
+                    assert!(
+                        alone.to_bits() == ambient.to_bits()
+                            || (alone.is_nan() && ambient.is_nan()),
+                        "{model:?} piece of {start} m at {z} m: {alone} against {ambient}"
+                    );
+                }
             }
         }
     }

@@ -80,9 +80,27 @@ fn layer_temperature_and_pressure(h: f64, b: usize) -> (f64, f64) {
     let (tb, pb) = layer_bases()[b];
     let dh = h - LAYER_BASE_H[b];
     (
-        tb + LAYER_LAPSE[b] * dh,
+        layer_temperature(h, b),
         layer_pressure(pb, tb, LAYER_LAPSE[b], dh),
     )
+}
+
+/// The speed of sound of [`ambient_on`] at `z` on Table 4's `layer`, m/s, without its
+/// pressure (the speed of sound reads only T_M, eq. 50: what a watch of the Mach number
+/// needs, without the pressure's power law).
+pub fn speed_of_sound_on(z: f64, layer: usize) -> f64 {
+    speed_of_sound(layer_temperature(geopotential(z), layer))
+}
+
+/// T_M of layer `b` at geopotential altitude `h` (eq. 23), continued past its ends, K.
+fn layer_temperature(h: f64, b: usize) -> f64 {
+    let (tb, _) = layer_bases()[b];
+    tb + LAYER_LAPSE[b] * (h - LAYER_BASE_H[b])
+}
+
+/// a = sqrt(gamma R* T_M / M0) (eq. 50), m/s.
+fn speed_of_sound(tm: f64) -> f64 {
+    (GAMMA * R_STAR * tm / M0).sqrt()
 }
 
 /// Which piece of the M/M0 profile (Table 8) an altitude lies on: 1 below 80 km, the
@@ -162,7 +180,7 @@ pub fn ambient_on(z: f64, layer: usize, weight: Option<WeightPiece>) -> Ambient 
         temperature_k: tm * weight.ratio(z),
         pressure_pa: p,
         density_kg_m3: p * M0 / (R_STAR * tm),
-        speed_of_sound_m_s: (GAMMA * R_STAR * tm / M0).sqrt(),
+        speed_of_sound_m_s: speed_of_sound(tm),
     }
 }
 

@@ -51,7 +51,7 @@ pub struct LegMemo {
 impl LegMemo {
     /// The speed of sound at `altitude_m` in `air`, m/s.
     fn speed_of_sound(&self, air: &Piece, altitude_m: f64) -> f64 {
-        (self.sound_speeds).get(altitude_m, || air.ambient(altitude_m).speed_of_sound_m_s)
+        (self.sound_speeds).get(altitude_m, || air.speed_of_sound(altitude_m))
     }
 
     /// The incidence `dynamics` commands at (`t`, `y`), rad.

@@ -91,7 +91,7 @@ impl<'a> Runner<'a> {
         };
         let mach_of = |_: f64, y: &StateVector| {
             let s = self.scaling.to_state(y);
-            s.velocity_m_s.abs() / air.ambient(s.altitude_m).speed_of_sound_m_s
+            s.velocity_m_s.abs() / air.speed_of_sound(s.altitude_m)
         };
         let mach = mach_of(t, y);
         let schedule_nodes = (self.schedule).map_or(&[][..], |p| {
