@@ -360,6 +360,9 @@ pub struct BuildUp {
     /// increasing ([`MachPiece`]): the transonic bridge's ends and the base correlation's
     /// joins.
     pub joins: Vec<f64>,
+    /// The tangent of the wing's half-chord sweep, tan(Lambda_LE) - (c_r - c_t) / (2 b/2)
+    /// (the subsonic lift slope's; 0 without a wing), computed once from the geometry.
+    tan_half_chord_sweep: f64,
 }
 
 impl BuildUp {
@@ -375,6 +378,10 @@ impl BuildUp {
             evaluation: options.evaluation,
             table: LazyTable::default(),
             joins: mach_joins(options.base),
+            tan_half_chord_sweep: geometry.wing.map_or(0.0, |w| {
+                w.leading_edge_sweep_rad.tan()
+                    - (w.root_chord_m - w.tip_chord_m()) / (2.0 * w.panel_span_m)
+            }),
         })
     }
 
@@ -558,11 +565,8 @@ impl BuildUp {
         };
         let span = 2.0 * w.panel_span_m;
         let aspect = span * span / w.area_m2;
-        // Only the subsonic branch reads the half-chord sweep: its `tan` is not paid for in
-        // supersonic flight (it was 8 % of a vertical trajectory's time).
         let subsonic = |m: f64| {
-            let tan_half_chord = w.leading_edge_sweep_rad.tan()
-                - (w.root_chord_m - w.tip_chord_m()) / (2.0 * w.panel_span_m);
+            let tan_half_chord = self.tan_half_chord_sweep;
             let root = (4.0 + aspect * aspect * (1.0 - m * m + tan_half_chord.powi(2))).sqrt();
             2.0 * std::f64::consts::PI * aspect / (2.0 + root)
         };
