@@ -51,7 +51,9 @@ impl MachSeries {
             return self.values[0];
         }
         let x = ((mach - self.start) / self.step).clamp(0.0, (n - 1) as f64);
-        let i = (x.floor() as usize).min(n - 2);
+        // x >= 0 after the clamp (and NaN casts to 0 either way), so the cast is the floor
+        // without a call to the library's floor.
+        let i = (x as usize).min(n - 2);
         let (s, r) = (x - i as f64, 1.0 - (x - i as f64));
         let (v, c) = (&self.values, &self.curvatures);
         super::smooth::spline_between((r, s), (v[i], c[i]), (v[i + 1], c[i + 1]), 1.0)
