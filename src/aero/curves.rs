@@ -34,7 +34,7 @@ pub const NO_FORCES: IncidenceCurves<'static> = IncidenceCurves::Linear(LinearIn
 pub enum IncidenceCurves<'a> {
     /// The build-up, exact or tabulated (Section V).
     Linear(LinearInIncidence),
-    /// Declared tables at the condition's Mach number and branch ([`FlightCondition::machs`]),
+    /// Declared tables at the condition's Mach number and branch ([`super::FlightCondition::machs`]),
     /// read in the cells of its incidence piece.
     Tables {
         tables: &'a DeclaredTables,
