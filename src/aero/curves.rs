@@ -8,7 +8,7 @@
 //! flight condition; a declared table is read at the condition's Mach number and the asked
 //! incidence.
 
-use super::{DeclaredTables, INCIDENCE_TOLERANCE_RAD, IncidencePiece};
+use super::{CoefficientTable, DeclaredTables, INCIDENCE_TOLERANCE_RAD, IncidencePiece};
 
 /// The build-up's three Mach functions at one flight condition (Section V), on the
 /// reference area: C_D = C_D0 + K alpha_w^2, C_L = Lambda alpha_w (alpha_w in rad).
@@ -55,14 +55,10 @@ impl IncidenceCurves<'_> {
                 tables,
                 machs,
                 incidence_piece,
-            } => {
-                let alphas = (alpha_rad, incidence_piece.branch(alpha_rad));
-                let value = |t: &super::CoefficientTable| t.value_in_cell(*machs, alphas);
-                (
-                    tables.drag.as_ref().map_or(0.0, value),
-                    tables.lift.as_ref().map_or(0.0, value),
-                )
-            }
+            } => (
+                in_cell(&tables.drag, *machs, *incidence_piece, alpha_rad),
+                in_cell(&tables.lift, *machs, *incidence_piece, alpha_rad),
+            ),
         }
     }
 
@@ -75,10 +71,7 @@ impl IncidenceCurves<'_> {
                 tables,
                 machs,
                 incidence_piece,
-            } => {
-                let alphas = (alpha_rad, incidence_piece.branch(alpha_rad));
-                (tables.lift.as_ref()).map_or(0.0, |t| t.value_in_cell(*machs, alphas))
-            }
+            } => in_cell(&tables.lift, *machs, *incidence_piece, alpha_rad),
         }
     }
 
@@ -126,4 +119,18 @@ impl IncidenceCurves<'_> {
         let k = l.induced_per_alpha2;
         (k > 0.0).then(|| (l.zero_lift / k).sqrt())
     }
+}
+
+/// A declared table's value at (`machs`, `alpha_rad`) by the formulas of its cells that hold
+/// the Mach branch and `incidence_piece`'s branch of `alpha_rad`; 0 without the table.
+fn in_cell(
+    table: &Option<CoefficientTable>,
+    machs: (f64, f64),
+    incidence_piece: IncidencePiece,
+    alpha_rad: f64,
+) -> f64 {
+    let alphas = (alpha_rad, incidence_piece.branch(alpha_rad));
+    table
+        .as_ref()
+        .map_or(0.0, |t| t.value_in_cell(machs, alphas))
 }
