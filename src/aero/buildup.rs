@@ -391,11 +391,6 @@ impl BuildUp {
         IncidenceCurves::Linear(self.incidence_terms(c)).coefficients(c.alpha_rad)
     }
 
-    /// C_L at `c`, as [`Self::coefficients`] gives it, without the drag.
-    pub fn lift_coefficient(&self, c: &FlightCondition) -> f64 {
-        IncidenceCurves::Linear(self.incidence_terms(c)).lift(c.alpha_rad)
-    }
-
     /// C_D0, K and Lambda at `c` (its incidence ignored), from the table when the build-up
     /// is evaluated from one and `c` is inside it, else from the component models.
     pub fn incidence_terms(&self, c: &FlightCondition) -> LinearInIncidence {

@@ -21,7 +21,8 @@ pub use curves::{IncidenceCurves, LinearInIncidence, NO_FORCES};
 pub use mach_piece::{IncidencePiece, MachPiece};
 pub use table::{CoefficientTable, DeclaredTables};
 
-/// How closely [`IncidenceCurves::incidence_for_lift`] searches a declared table for an incidence, rad.
+/// How closely [`IncidenceCurves::incidence_for_lift`] searches a declared table for an
+/// incidence, rad.
 pub const INCIDENCE_TOLERANCE_RAD: f64 = 1e-13;
 
 /// Where a vehicle's coefficients come from.
