@@ -138,7 +138,8 @@ fn the_guidance_inverse_problems_agree_with_the_exact_build_up() {
         reference_area_m2: 1.0,
         model: AeroModel::BuildUp(Box::new(b)),
     };
-    let exact = wrap(build_up('a', options(Evaluation::Exact)));
+    let b = build_up('a', options(Evaluation::Exact));
+    let exact = wrap(b.clone());
     let tabulated = wrap(build_up('a', options(Evaluation::Tabulated)));
     for m in [0.5, 1.1, 1.7, 3.3, 6.8] {
         let c = FlightCondition::sea_level(m, 0.0);
@@ -147,7 +148,6 @@ fn the_guidance_inverse_problems_agree_with_the_exact_build_up() {
         // The closed form gives the asked lift, and the drag there is the build-up's own.
         assert!((exact.lift(want) - 0.05).abs() <= 1e-15, "M {m}: {want}");
         let at = FlightCondition::sea_level(m, want);
-        let b = build_up('a', options(Evaluation::Exact));
         let (cd, cl) = exact.coefficients(want);
         let (cd_b, cl_b) = (b.drag(&at).total(), b.lift_at(&at));
         assert!((cd - cd_b).abs() <= 1e-15 * cd_b && (cl - cl_b).abs() <= 1e-15 * cl_b);

@@ -124,8 +124,7 @@ impl Piece {
     /// the piece, their smooth continuation up to 10 km past its bounds, the
     /// model beyond.
     pub fn ambient(&self, altitude_m: f64) -> Ambient {
-        let near = altitude_m >= self.lower_m - CONTINUATION_M
-            && altitude_m <= self.upper_m + CONTINUATION_M;
+        let near = self.continues_to(altitude_m);
         match self.formulas {
             Formulas::Us1976Lower { layer, weight } if near => {
                 us1976_lower::ambient_on(altitude_m, layer, weight)
@@ -135,11 +134,16 @@ impl Piece {
         }
     }
 
+    /// Whether the piece's own formulas hold at `altitude_m`: inside it or within
+    /// [`CONTINUATION_M`] past its bounds.
+    fn continues_to(&self, altitude_m: f64) -> bool {
+        altitude_m >= self.lower_m - CONTINUATION_M && altitude_m <= self.upper_m + CONTINUATION_M
+    }
+
     /// The speed of sound of [`Self::ambient`], m/s, without the pressure and density
     /// where the piece's formulas give it alone (what a watch of the Mach number reads).
     pub fn speed_of_sound(&self, altitude_m: f64) -> f64 {
-        let near = altitude_m >= self.lower_m - CONTINUATION_M
-            && altitude_m <= self.upper_m + CONTINUATION_M;
+        let near = self.continues_to(altitude_m);
         match self.formulas {
             Formulas::Us1976Lower { layer, .. } if near => {
                 us1976_lower::speed_of_sound_on(altitude_m, layer)
