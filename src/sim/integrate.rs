@@ -11,6 +11,7 @@ use crate::scenario::Direction;
 use crate::scenario::{Method, SolverSettings};
 use nalgebra::SVector;
 use ode_solvers::{Dop853, Dopri5, OutputType, System};
+use std::cell::OnceCell;
 
 /// A function of time and state whose sign change is an event.
 pub trait EventFunction {
@@ -73,9 +74,10 @@ pub struct Leg {
     pub states: Vec<StateVector>,
     pub stats: SolverStats,
     pub stop: Stop,
-    /// The derivative f(t, y) at the last two accepted points (`before`, `last`), as the
-    /// solver reported them; at the leg's start, the one the leg computed there, or `None`.
-    pub derivatives: EndDerivatives,
+    /// The derivative f(t, y) at each of `states`, as the solver reported it (the
+    /// first-same-as-last stage of the step that ends there, computed anyway); at the leg's
+    /// start, the one the leg computed there, or `None`.
+    pub rates: Vec<Option<StateVector>>,
     /// The right-hand-side evaluations of the leg's last accepted step after its first
     /// stage ([`super::continuous_extension`]), when a watched function fired on it.
     pub last_stages: Option<Stages>,
@@ -90,13 +92,6 @@ pub struct StepPoint {
     pub f: Option<StateVector>,
 }
 
-/// The derivatives at a leg's last two accepted points, as the solver's `solout` saw them.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct EndDerivatives {
-    pub before: Option<StateVector>,
-    pub last: Option<StateVector>,
-}
-
 impl Leg {
     /// The leg's last accepted step, (start, end), if it took one.
     pub fn last_step(&self) -> Option<(StepPoint, StepPoint)> {
@@ -104,20 +99,16 @@ impl Leg {
         if n < 2 {
             return None;
         }
-        // The derivative before the last one belongs to the step's start (at the leg's
-        // start, only when the leg computed it there: the solver reports none).
-        Some((
-            StepPoint {
-                t: self.times[n - 2],
-                y: self.states[n - 2],
-                f: self.derivatives.before,
-            },
-            StepPoint {
-                t: self.times[n - 1],
-                y: self.states[n - 1],
-                f: self.derivatives.last,
-            },
-        ))
+        Some((self.point(n - 2), self.point(n - 1)))
+    }
+
+    /// The leg's `i`-th accepted point (its start is the 0th) with its derivative, if known.
+    pub fn point(&self, i: usize) -> StepPoint {
+        StepPoint {
+            t: self.times[i],
+            y: self.states[i],
+            f: self.rates.get(i).copied().flatten(),
+        }
     }
 
     /// A trial size for the first step of the leg that continues this one: the length of
@@ -151,11 +142,15 @@ struct Watcher<'a, 'b> {
     last: Vec<f64>,
     /// The last accepted point (the leg's start at first).
     previous: (f64, StateVector),
-    derivatives: &'b mut EndDerivatives,
+    /// The derivative at each accepted point, the leg's start first ([`Leg::rates`]).
+    rates: &'b mut Vec<Option<StateVector>>,
     /// Whether a watched function crossed on the last accepted step.
     fired: &'b mut bool,
     /// Every right-hand-side evaluation, the last few kept.
     log: StageLog,
+    /// The solver's first evaluation: the derivative at the leg's start (both methods begin
+    /// with f(t_0, y_0), as their first stage or the initial step's guess).
+    first: OnceCell<StateVector>,
     /// The last accepted step's evaluations, kept when a watched function fired on it.
     last_stages: &'b mut Option<Stages>,
 }
@@ -163,16 +158,20 @@ struct Watcher<'a, 'b> {
 impl System<f64, StateVector> for Watcher<'_, '_> {
     fn system(&self, t: f64, y: &StateVector, dy: &mut StateVector) {
         self.dynamics.vector_derivative(t, y, dy);
-        self.log.record(t, dy);
+        self.note(t, dy);
     }
 
     fn solout(&mut self, t: f64, y: &StateVector, dy: &StateVector) -> bool {
-        self.derivatives.before = self.derivatives.last.replace(*dy);
+        if let [start @ None] = self.rates.as_mut_slice() {
+            *start = self.first.get().copied();
+        }
+        let before = self.rates.last().copied().flatten();
+        self.rates.push(Some(*dy));
         if !y.iter().all(|v| v.is_finite()) {
             return true;
         }
         let (ta, ya) = self.previous;
-        let start = self.derivatives.before.map(|fa| (ta, ya, fa));
+        let start = before.map(|fa| (ta, ya, fa));
         let mut fired = false;
         for (event, last) in self.events.iter().zip(self.last.iter_mut()) {
             let now = event.value(t, y);
@@ -188,6 +187,16 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
             *self.last_stages = self.log.last_stages();
         }
         fired
+    }
+}
+
+impl Watcher<'_, '_> {
+    /// Keep the evaluation f(t, y) = `dy`.
+    fn note(&self, t: f64, dy: &StateVector) {
+        self.log.record(t, dy);
+        if self.first.get().is_none() {
+            let _ = self.first.set(*dy);
+        }
     }
 }
 
@@ -221,7 +230,7 @@ impl System<f64, TimedVector> for Timed<'_, '_> {
         self.0
             .dynamics
             .vector_derivative(y[6], &Timed::strip(y), &mut d);
-        self.0.log.record(t, &d);
+        self.0.note(t, &d);
         *dy = Timed::state(&d, 1.0);
     }
 
@@ -267,10 +276,15 @@ impl Controller {
 /// bounded by `max_steps` instead.
 const NEVER_TEST_STIFFNESS: u32 = u32::MAX;
 
+/// The accepted points a leg's record reserves room for at its start: most legs end at a
+/// breakpoint a few steps on.
+const TYPICAL_LEG_POINTS: usize = 8;
+
 /// The watched values at a leg's start as the watcher takes them ([`departing_value`]), the
-/// derivative there if it was needed (a value on its root, or a function whose excursions
-/// the first step's interpolant must show), and the right-hand-side evaluations that took
-/// (none or one).
+/// derivative there if it was needed (a value on its root), and the right-hand-side
+/// evaluations that took (none or one). A function whose excursions the first step's
+/// interpolant must show reads the derivative at the start from the solver's first stage
+/// ([`Watcher::first`]), computed anyway.
 fn start_values(
     dynamics: &Dynamics<'_>,
     (t0, y0): (f64, &StateVector),
@@ -289,9 +303,6 @@ fn start_values(
     let values = (events.iter())
         .map(|e| departing_value(*e, (t0, y0), &mut derivative))
         .collect();
-    if events.iter().any(|e| e.watches_excursions()) {
-        derivative();
-    }
     (values, f0, evaluations)
 }
 
@@ -306,10 +317,8 @@ pub fn integrate_leg(
     first_step: Option<f64>,
 ) -> Result<Leg, LegFailure> {
     let (start, f0, start_rhs) = start_values(dynamics, (t0, &y0), events);
-    let mut derivatives = EndDerivatives {
-        before: None,
-        last: f0,
-    };
+    let mut rates = Vec::with_capacity(TYPICAL_LEG_POINTS);
+    rates.push(f0);
     let mut fired = false;
     let mut last_stages = None;
     let watcher = Watcher {
@@ -317,9 +326,10 @@ pub fn integrate_leg(
         events,
         last: start,
         previous: (t0, y0),
-        derivatives: &mut derivatives,
+        rates: &mut rates,
         fired: &mut fired,
         log: StageLog::default(),
+        first: OnceCell::new(),
         last_stages: &mut last_stages,
     };
     if t1 <= t0 {
@@ -328,7 +338,7 @@ pub fn integrate_leg(
             states: vec![y0],
             stats: SolverStats::default(),
             stop: Stop::Reached,
-            derivatives,
+            rates,
             last_stages: None,
         });
     }
@@ -350,7 +360,7 @@ pub fn integrate_leg(
             rejected_steps: u64::from(stats.rejected_steps),
         },
         stop,
-        derivatives,
+        rates,
         last_stages,
     })
 }

@@ -86,7 +86,7 @@ impl Stepper<'_> {
         self.stats.add(leg.stats);
         Ok((
             leg.states.last().copied().unwrap_or(ya),
-            leg.derivatives.last,
+            leg.rates.last().copied().flatten(),
         ))
     }
 }

@@ -16,7 +16,9 @@
 
 use super::dynamics::{Dynamics, Environment, PhaseSchedule, Scaling, State, StateVector};
 use super::error::SimError;
-use super::integrate::{EventFunction, Leg, LegFailure, SolverStats, Stop, integrate_leg};
+use super::integrate::{
+    EventFunction, Leg, LegFailure, SolverStats, StepPoint, Stop, integrate_leg,
+};
 use super::locate::{Located, locate_first};
 use super::record::{EventRecord, PhaseEnd, Sample, Trajectory};
 use super::watch::{Role, Watch};
@@ -33,18 +35,13 @@ mod leg_pieces;
 mod pad;
 mod phase;
 
-/// The accepted points of `leg`, its last one replaced by `end` when the leg stopped at a
-/// located event (the step past it is not part of the flight).
-fn leg_points(leg: &Leg, end: Option<(f64, StateVector)>) -> Vec<(f64, StateVector)> {
+/// The accepted points of `leg` with the derivatives the solver reported there, its last
+/// one replaced by `end` when the leg stopped at a located event (the step past it is not
+/// part of the flight).
+fn leg_points(leg: &Leg, end: Option<(f64, StateVector)>) -> Vec<StepPoint> {
     let steps = leg.states.len() - usize::from(end.is_some());
-    let mut points: Vec<(f64, StateVector)> = leg
-        .times
-        .iter()
-        .copied()
-        .zip(leg.states.iter().copied())
-        .take(steps)
-        .collect();
-    points.extend(end);
+    let mut points: Vec<StepPoint> = (0..steps).map(|i| leg.point(i)).collect();
+    points.extend(end.map(|(t, y)| StepPoint { t, y, f: None }));
     points
 }
 

@@ -32,7 +32,7 @@ impl Runner<'_> {
         let points = super::leg_points(leg, end);
         let phase = &self.sc.phases[k].name;
         for pair in points.windows(2) {
-            let ((ta, ya), (tb, yb)) = (pair[0], pair[1]);
+            let ((ta, ya), (tb, yb)) = ((pair[0].t, pair[0].y), (pair[1].t, pair[1].y));
             // Grid times n * interval in (ta, tb].
             let mut n = (ta / interval).floor() + 1.0;
             while n * interval <= tb {

@@ -10,7 +10,9 @@
 //! a term of second order in it. A sign change of dq/dt
 //! between two steps (falling for a maximum, rising for a minimum) is located by
 //! [`locate_first`], with the method's own one-step interpolant, to 1e-10 s. The integration
-//! itself is not changed: the steps and the located events are the run's as before.
+//! itself is not changed: the steps and the located events are the run's as before. At an
+//! accepted point f(y) is the one the solver computed there ([`Leg::rates`]), not evaluated
+//! again.
 
 use super::{Runner, SimError};
 use crate::scenario::{Direction, QuantityName};
@@ -31,12 +33,22 @@ struct Slope<'a> {
     direction: Direction,
 }
 
-impl EventFunction for Slope<'_> {
-    fn value(&self, t: f64, y: &StateVector) -> f64 {
-        let mut f = StateVector::zeros();
-        self.dynamics.vector_derivative(t, y, &mut f);
+impl Slope<'_> {
+    /// The slope at an accepted point, from the derivative the solver computed there when it
+    /// did (every accepted step's end), else from one evaluation.
+    fn at(&self, p: &StepPoint) -> f64 {
+        let f = p.f.unwrap_or_else(|| {
+            let mut f = StateVector::zeros();
+            self.dynamics.vector_derivative(p.t, &p.y, &mut f);
+            f
+        });
+        self.with_rate(p.t, &p.y, &f)
+    }
+
+    /// The slope at (`t`, `y`), where the state's derivative is `f`.
+    fn with_rate(&self, t: f64, y: &StateVector, f: &StateVector) -> f64 {
         // The scaled state is linear in the physical one, so its rate converts as it does.
-        let rate = self.dynamics.scaling.to_state(&f);
+        let rate = self.dynamics.scaling.to_state(f);
         match self.quantity {
             QuantityName::Altitude => return rate.altitude_m,
             QuantityName::Range => return rate.range_m,
@@ -50,6 +62,12 @@ impl EventFunction for Slope<'_> {
             Sample::observe(t + h, self.phase, &(y + f * h), self.dynamics).quantity(self.quantity)
         };
         (q(SLOPE_STEP_S) - q(-SLOPE_STEP_S)) / (2.0 * SLOPE_STEP_S)
+    }
+}
+
+impl EventFunction for Slope<'_> {
+    fn value(&self, t: f64, y: &StateVector) -> f64 {
+        self.at(&StepPoint { t, y: *y, f: None })
     }
     fn direction(&self) -> Direction {
         self.direction
@@ -102,30 +120,14 @@ impl Runner<'_> {
                 phase: k,
                 direction,
             };
-            let values: Vec<f64> = points.iter().map(|(t, y)| slope.value(*t, y)).collect();
+            let values: Vec<f64> = points.iter().map(|p| slope.at(p)).collect();
             for (i, pair) in values.windows(2).enumerate() {
                 if !crosses(pair[0], pair[1], direction) {
                     continue;
                 }
-                let found = locate_first(
-                    &self.sc.solver,
-                    dynamics,
-                    (
-                        StepPoint {
-                            t: points[i].0,
-                            y: points[i].1,
-                            f: None,
-                        },
-                        StepPoint {
-                            t: points[i + 1].0,
-                            y: points[i + 1].1,
-                            f: None,
-                        },
-                    ),
-                    None,
-                    &[&slope],
-                )
-                .map_err(|f| self.leg_failure(phase, f, &points[i].1))?;
+                let step = (points[i], points[i + 1]);
+                let found = locate_first(&self.sc.solver, dynamics, step, None, &[&slope])
+                    .map_err(|f| self.leg_failure(phase, f, &points[i].y))?;
                 if let Some(found) = found {
                     let sample = Sample::observe(found.time_s, k, &found.state, dynamics);
                     self.traj.extrema.push(sample);
