@@ -159,11 +159,12 @@ impl UpperTable {
             };
         }
         let (ln_p, ln_rho) = self.log_p_rho(z);
+        let (p, rho) = (ln_p.exp(), ln_rho.exp());
         Ambient {
             temperature_k: t,
-            pressure_pa: ln_p.exp(),
-            density_kg_m3: ln_rho.exp(),
-            speed_of_sound_m_s: (GAMMA * (ln_p - ln_rho).exp()).sqrt(),
+            pressure_pa: p,
+            density_kg_m3: rho,
+            speed_of_sound_m_s: (GAMMA * p / rho).sqrt(),
         }
     }
 }
