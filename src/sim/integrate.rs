@@ -76,7 +76,8 @@ pub struct Leg {
     pub stop: Stop,
     /// The derivative f(t, y) at each of `states`, as the solver reported it (the
     /// first-same-as-last stage of the step that ends there, computed anyway); at the leg's
-    /// start, the one the leg computed there, or `None`.
+    /// start, the solver's first stage once it accepted a step, else the one the leg
+    /// computed there before it, or `None`.
     pub rates: Vec<Option<StateVector>>,
     /// The right-hand-side evaluations of the leg's last accepted step after its first
     /// stage ([`super::continuous_extension`]), when a watched function fired on it.
