@@ -223,6 +223,12 @@ impl<'a> Dynamics<'a> {
 
     /// Time derivative of the SI state at time `t`.
     pub fn derivative(&self, t: f64, s: &State) -> State {
+        self.derivative_and_forces(t, s).0
+    }
+
+    /// Time derivative of the SI state at time `t`, with the forces it came from.
+    #[inline]
+    pub fn derivative_and_forces(&self, t: f64, s: &State) -> (State, Forces) {
         let f = self.forces(t, s);
         let m = s.mass_kg;
         let v = s.velocity_m_s;
@@ -244,19 +250,33 @@ impl<'a> Dynamics<'a> {
             let dx = v * cos * earth.surface_factor(s.altitude_m);
             (dv, dtheta, dx, v * sin)
         };
-        State {
+        let rate = State {
             range_m: dx,
             altitude_m: dy,
             velocity_m_s: dv,
             flight_path_angle_rad: dtheta,
             mass_kg: -f.burn_rate_kg_s,
             impulse_n_s: f.thrust_n,
-        }
+        };
+        (rate, f)
     }
 
     /// Derivative of the scaled state vector (what the integrator calls).
     pub fn vector_derivative(&self, t: f64, y: &StateVector, dy: &mut StateVector) {
-        let d = self.derivative(t, &self.scaling.to_state(y));
+        self.vector_derivative_and_forces(t, y, dy);
+    }
+
+    /// [`Self::vector_derivative`], returning the forces it came from (what a recorded
+    /// sample shows at an accepted point, [`crate::sim::record::Sample::observe`]).
+    #[inline]
+    pub fn vector_derivative_and_forces(
+        &self,
+        t: f64,
+        y: &StateVector,
+        dy: &mut StateVector,
+    ) -> Forces {
+        let (d, forces) = self.derivative_and_forces(t, &self.scaling.to_state(y));
         *dy = self.scaling.to_vector(&d);
+        forces
     }
 }

@@ -5,13 +5,13 @@
 //! one step past the event; the event itself is then located by [`super::locate`].
 
 use super::continuous_extension::{StageLog, Stages};
-use super::dynamics::{Dynamics, StateVector};
+use super::dynamics::{Dynamics, Forces, StateVector};
 use super::events::{StepEnd, crosses, departing_value};
 use crate::scenario::Direction;
 use crate::scenario::{Method, SolverSettings};
 use nalgebra::SVector;
 use ode_solvers::{Dop853, Dopri5, OutputType, System};
-use std::cell::OnceCell;
+use std::cell::{Cell, OnceCell};
 
 /// A function of time and state whose sign change is an event.
 pub trait EventFunction {
@@ -79,6 +79,11 @@ pub struct Leg {
     /// start, the solver's first stage once it accepted a step, else the one the leg
     /// computed there before it, or `None`.
     pub rates: Vec<Option<StateVector>>,
+    /// The forces at each of `states` where the solver's evaluation there read the same
+    /// time as the point's (its last evaluation before accepting the step: DOP853's and
+    /// Dopri5's first-same-as-last stage); `None` at the start and where the time it read
+    /// differs in its last bits (a right-hand side in autonomous form reads its own tau).
+    pub forces: Vec<Option<Forces>>,
     /// The right-hand-side evaluations of the leg's last accepted step after its first
     /// stage ([`super::continuous_extension`]), when a watched function fired on it.
     pub last_stages: Option<Stages>,
@@ -145,6 +150,10 @@ struct Watcher<'a, 'b> {
     previous: (f64, StateVector),
     /// The derivative at each accepted point, the leg's start first ([`Leg::rates`]).
     rates: &'b mut Vec<Option<StateVector>>,
+    /// The forces at each accepted point ([`Leg::forces`]).
+    forces: &'b mut Vec<Option<Forces>>,
+    /// The last evaluation's forces and the time the right-hand side read.
+    last_forces: Cell<Option<(f64, Forces)>>,
     /// Whether a watched function crossed on the last accepted step.
     fired: &'b mut bool,
     /// Every right-hand-side evaluation, the last few kept.
@@ -158,8 +167,8 @@ struct Watcher<'a, 'b> {
 
 impl System<f64, StateVector> for Watcher<'_, '_> {
     fn system(&self, t: f64, y: &StateVector, dy: &mut StateVector) {
-        self.dynamics.vector_derivative(t, y, dy);
-        self.note(t, dy);
+        let forces = self.dynamics.vector_derivative_and_forces(t, y, dy);
+        self.note(t, dy, (t, forces));
     }
 
     fn solout(&mut self, t: f64, y: &StateVector, dy: &StateVector) -> bool {
@@ -168,6 +177,8 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
         }
         let before = self.rates.last().copied().flatten();
         self.rates.push(Some(*dy));
+        let known = self.last_forces.get().filter(|(read, _)| *read == t);
+        self.forces.push(known.map(|(_, forces)| forces));
         if !y.iter().all(|v| v.is_finite()) {
             return true;
         }
@@ -192,9 +203,11 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
 }
 
 impl Watcher<'_, '_> {
-    /// Keep the evaluation f(t, y) = `dy`.
-    fn note(&self, t: f64, dy: &StateVector) {
+    /// Keep the evaluation f(t, y) = `dy`, and its forces with the time the right-hand
+    /// side read.
+    fn note(&self, t: f64, dy: &StateVector, forces: (f64, Forces)) {
         self.log.record(t, dy);
+        self.last_forces.set(Some(forces));
         if self.first.get().is_none() {
             let _ = self.first.set(*dy);
         }
@@ -228,10 +241,8 @@ impl Timed<'_, '_> {
 impl System<f64, TimedVector> for Timed<'_, '_> {
     fn system(&self, t: f64, y: &TimedVector, dy: &mut TimedVector) {
         let mut d = StateVector::zeros();
-        self.0
-            .dynamics
-            .vector_derivative(y[6], &Timed::strip(y), &mut d);
-        self.0.note(t, &d);
+        let forces = (self.0.dynamics).vector_derivative_and_forces(y[6], &Timed::strip(y), &mut d);
+        self.0.note(t, &d, (y[6], forces));
         *dy = Timed::state(&d, 1.0);
     }
 
@@ -320,6 +331,8 @@ pub fn integrate_leg(
     let (start, f0, start_rhs) = start_values(dynamics, (t0, &y0), events);
     let mut rates = Vec::with_capacity(TYPICAL_LEG_POINTS);
     rates.push(f0);
+    let mut forces = Vec::with_capacity(TYPICAL_LEG_POINTS);
+    forces.push(None);
     let mut fired = false;
     let mut last_stages = None;
     let watcher = Watcher {
@@ -328,6 +341,8 @@ pub fn integrate_leg(
         last: start,
         previous: (t0, y0),
         rates: &mut rates,
+        forces: &mut forces,
+        last_forces: Cell::new(None),
         fired: &mut fired,
         log: StageLog::default(),
         first: OnceCell::new(),
@@ -340,6 +355,7 @@ pub fn integrate_leg(
             stats: SolverStats::default(),
             stop: Stop::Reached,
             rates,
+            forces,
             last_stages: None,
         });
     }
@@ -362,6 +378,7 @@ pub fn integrate_leg(
         },
         stop,
         rates,
+        forces,
         last_stages,
     })
 }

@@ -29,8 +29,20 @@ pub struct Sample {
 impl Sample {
     /// Observe the integrated vector `y` at time `t` under `dynamics`.
     pub fn observe(time_s: f64, phase: usize, y: &StateVector, dynamics: &Dynamics<'_>) -> Self {
+        Self::observe_with(time_s, phase, y, dynamics, None)
+    }
+
+    /// [`Self::observe`], with the forces at (`time_s`, `y`) when they are known already
+    /// (the solver's evaluation at an accepted point, [`crate::sim::integrate::Leg::forces`]).
+    pub fn observe_with(
+        time_s: f64,
+        phase: usize,
+        y: &StateVector,
+        dynamics: &Dynamics<'_>,
+        known: Option<Forces>,
+    ) -> Self {
         let raw = dynamics.scaling.to_state(y);
-        let forces = dynamics.forces(time_s, &raw);
+        let forces = known.unwrap_or_else(|| dynamics.forces(time_s, &raw));
         let mut state = raw;
         if state.velocity_m_s < 0.0 {
             state.velocity_m_s = -state.velocity_m_s;

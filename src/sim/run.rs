@@ -288,7 +288,9 @@ impl<'a> Runner<'a> {
     /// sample).
     fn record_steps(&mut self, leg: &Leg, end: usize, k: usize, dynamics: &Dynamics<'_>) {
         for i in 1..end {
-            self.push_sample(Sample::observe(leg.times[i], k, &leg.states[i], dynamics));
+            let known = leg.forces.get(i).copied().flatten();
+            let sample = Sample::observe_with(leg.times[i], k, &leg.states[i], dynamics, known);
+            self.push_sample(sample);
         }
     }
 
