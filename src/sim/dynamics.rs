@@ -221,11 +221,6 @@ impl<'a> Dynamics<'a> {
         }
     }
 
-    /// Time derivative of the SI state at time `t`.
-    pub fn derivative(&self, t: f64, s: &State) -> State {
-        self.derivative_and_forces(t, s).0
-    }
-
     /// Time derivative of the SI state at time `t`, with the forces it came from.
     #[inline]
     pub fn derivative_and_forces(&self, t: f64, s: &State) -> (State, Forces) {
