@@ -85,8 +85,29 @@ pub struct Leg {
     /// differs in its last bits (a right-hand side in autonomous form reads its own tau).
     pub forces: Vec<Option<Forces>>,
     /// The right-hand-side evaluations of the leg's last accepted step after its first
-    /// stage ([`super::continuous_extension`]), when a watched function fired on it.
+    /// stage ([`super::continuous_extension`]), when a watched function fired on it or the
+    /// leg was asked to keep them ([`LegOptions::keep_last_stages`]).
     pub last_stages: Option<Stages>,
+}
+
+/// How a leg starts and what it keeps.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct LegOptions {
+    /// The trial size of the first step (`None` lets the solver choose).
+    pub first_step: Option<f64>,
+    /// Keep the last accepted step's stages ([`Leg::last_stages`]) whether or not a watched
+    /// function fired on it: a step taken again to search it on its continuous extension.
+    pub keep_last_stages: bool,
+}
+
+impl LegOptions {
+    /// A leg whose first step is tried at `h`, keeping no stages.
+    pub fn first_step(h: Option<f64>) -> LegOptions {
+        LegOptions {
+            first_step: h,
+            keep_last_stages: false,
+        }
+    }
 }
 
 /// One point of an accepted step: time, state and, when the solver reported it, the
@@ -163,6 +184,8 @@ struct Watcher<'a, 'b> {
     first: OnceCell<StateVector>,
     /// The last accepted step's evaluations, kept when a watched function fired on it.
     last_stages: &'b mut Option<Stages>,
+    /// Whether to keep the last step's evaluations even when nothing fired on it.
+    keep_last_stages: bool,
 }
 
 impl System<f64, StateVector> for Watcher<'_, '_> {
@@ -195,7 +218,7 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
         }
         self.previous = (t, *y);
         *self.fired = fired;
-        if fired {
+        if fired || self.keep_last_stages {
             *self.last_stages = self.log.last_stages();
         }
         fired
@@ -318,15 +341,15 @@ fn start_values(
     (values, f0, evaluations)
 }
 
-/// Integrate from (`t0`, `y0`) to `t1`, stopping after the first step where an event fires.
-/// `first_step` is the trial size of the first step (`None` lets the solver choose).
+/// Integrate from (`t0`, `y0`) to `t1`, stopping after the first step where an event fires,
+/// starting and keeping as `options` say.
 pub fn integrate_leg(
     settings: &SolverSettings,
     dynamics: &Dynamics<'_>,
     (t0, y0): (f64, StateVector),
     t1: f64,
     events: &[&dyn EventFunction],
-    first_step: Option<f64>,
+    options: LegOptions,
 ) -> Result<Leg, LegFailure> {
     let (start, f0, start_rhs) = start_values(dynamics, (t0, &y0), events);
     let mut rates = Vec::with_capacity(TYPICAL_LEG_POINTS);
@@ -347,6 +370,7 @@ pub fn integrate_leg(
         log: StageLog::default(),
         first: OnceCell::new(),
         last_stages: &mut last_stages,
+        keep_last_stages: options.keep_last_stages,
     };
     if t1 <= t0 {
         return Ok(Leg {
@@ -359,7 +383,7 @@ pub fn integrate_leg(
             last_stages: None,
         });
     }
-    let (outcome, times, states) = solve(settings, watcher, (t0, y0), t1, first_step);
+    let (outcome, times, states) = solve(settings, watcher, (t0, y0), t1, options.first_step);
     let stats = outcome.map_err(|e| {
         let mut failure = LegFailure::from_solver(e, settings);
         if let (Some(&t), Some(&y)) = (times.last(), states.last()) {

@@ -36,7 +36,9 @@
 use super::continuous_extension::{DenseStep, Stages};
 use super::dynamics::{Dynamics, StateVector};
 use super::events::{crosses, departing_value};
-use super::integrate::{EventFunction, LegFailure, SolverStats, StepPoint, integrate_leg};
+use super::integrate::{
+    EventFunction, LegFailure, LegOptions, SolverStats, StepPoint, integrate_leg,
+};
 use crate::scenario::{Location, Method, SolverSettings};
 
 /// Width of the final bracket around an event time, s.
@@ -82,7 +84,8 @@ impl Stepper<'_> {
             let (y, f) = dense.with_rate(t);
             return Ok((y, Some(f)));
         }
-        let leg = integrate_leg(self.settings, self.dynamics, (ta, ya), t, &[], Some(t - ta))?;
+        let one = LegOptions::first_step(Some(t - ta));
+        let leg = integrate_leg(self.settings, self.dynamics, (ta, ya), t, &[], one)?;
         self.stats.add(leg.stats);
         Ok((
             leg.states.last().copied().unwrap_or(ya),
@@ -217,9 +220,39 @@ fn with_derivative(
     (p, f)
 }
 
+/// What the search reads its trial states off, besides exact trial steps.
+#[derive(Debug, Clone, Copy)]
+pub enum Trials<'a> {
+    /// The accepted step's logged stages, when the leg kept them: its continuous extension
+    /// is built from them (three evaluations) where the settings locate on it.
+    Stages(Option<&'a Stages>),
+    /// A continuous extension built already ([`extension_of`]), of a step that may end
+    /// past the searched one (the step an event cut short).
+    Extension(&'a DenseStep),
+}
+
+/// DOP853's continuous extension of the accepted step from `a` (whose derivative is `fa`)
+/// to (`t_b`, `y_b`), from its logged `stages`, where the settings locate on it (DOP853,
+/// `location: interpolant`); `None` elsewhere or when the stages are not this step's.
+pub fn extension_of(
+    settings: &SolverSettings,
+    dynamics: &Dynamics<'_>,
+    (a, fa): (&StepPoint, &StateVector),
+    (t_b, y_b): (f64, &StateVector),
+    stages: &Stages,
+) -> Option<DenseStep> {
+    if (settings.method, settings.location) != (Method::Dop853, Location::Interpolant) {
+        return None;
+    }
+    let rhs = |t: f64, y: &StateVector, dy: &mut StateVector| {
+        dynamics.vector_derivative(t, y, dy);
+    };
+    DenseStep::new(&rhs, (a.t, &a.y, fa), (t_b, y_b), stages)
+}
+
 /// Find the earliest crossing among `events` in the accepted step `a` -> `b` (of crossings
-/// at the same time, the first listed). Returns `None` if no event changes sign on that
-/// step.
+/// at the same time, the first listed), reading trial states as `trials` allows. Returns
+/// `None` if no event changes sign on that step.
 ///
 /// The functions that change sign are searched in the order of their crossings on the
 /// interpolant, so the earliest is usually located first and every later one is dismissed
@@ -229,7 +262,7 @@ pub fn locate_first(
     settings: &SolverSettings,
     dynamics: &Dynamics<'_>,
     (a, b): (StepPoint, StepPoint),
-    stages: Option<&Stages>,
+    trials: Trials<'_>,
     events: &[&dyn EventFunction],
 ) -> Result<Option<Located>, LegFailure> {
     let mut stepper = Stepper {
@@ -260,17 +293,17 @@ pub fn locate_first(
     }
     let (pa, fa) = with_derivative(StepPoint { f: fa, ..a }, dynamics, &mut stepper.stats);
     let (pb, fb) = with_derivative(b, dynamics, &mut stepper.stats);
-    if let (Method::Dop853, Location::Interpolant, Some(stages)) =
-        (settings.method, settings.location, stages)
-    {
-        let rhs = |t: f64, y: &StateVector, dy: &mut StateVector| {
-            dynamics.vector_derivative(t, y, dy);
-        };
-        stepper.dense = DenseStep::new(&rhs, (pa.t, &pa.y, &fa), (pb.t, &pb.y), stages);
-        if stepper.dense.is_some() {
-            stepper.stats.rhs_evaluations += DenseStep::EVALUATIONS;
+    stepper.dense = match trials {
+        Trials::Stages(Some(stages)) => {
+            let dense = extension_of(settings, dynamics, (&pa, &fa), (pb.t, &pb.y), stages);
+            if dense.is_some() {
+                stepper.stats.rhs_evaluations += DenseStep::EVALUATIONS;
+            }
+            dense
         }
-    }
+        Trials::Stages(None) => None,
+        Trials::Extension(dense) => Some(*dense),
+    };
     let hermite = Hermite {
         a: pa,
         fa,

@@ -17,9 +17,9 @@
 use super::dynamics::{Dynamics, Environment, PhaseSchedule, Scaling, State, StateVector};
 use super::error::SimError;
 use super::integrate::{
-    EventFunction, Leg, LegFailure, SolverStats, StepPoint, Stop, integrate_leg,
+    EventFunction, Leg, LegFailure, LegOptions, SolverStats, StepPoint, Stop, integrate_leg,
 };
-use super::locate::{Located, locate_first};
+use super::locate::{Located, Trials, locate_first};
 use super::record::{EventRecord, PhaseEnd, Sample, Trajectory};
 use super::watch::{Role, Watch};
 use crate::aero::{IncidencePiece, MachPiece};
@@ -343,7 +343,8 @@ impl<'a> Runner<'a> {
         let settings = &self.sc.solver;
         let functions: Vec<&dyn EventFunction> =
             watch.iter().map(|w| w as &dyn EventFunction).collect();
-        let leg = integrate_leg(settings, dynamics, (t, y), t_stop, &functions, first_step)
+        let options = LegOptions::first_step(first_step);
+        let leg = integrate_leg(settings, dynamics, (t, y), t_stop, &functions, options)
             .map_err(|f| self.leg_failure(&phase.name, f, &y))?;
         let last = leg.states.last().copied().unwrap_or(y);
         let stop = match leg.stop {
@@ -361,8 +362,8 @@ impl<'a> Runner<'a> {
                 let Some((step_a, step_b)) = leg.last_step() else {
                     return Ok((leg, LegStop::Unconfirmed, SolverStats::default()));
                 };
-                let stages = leg.last_stages.as_ref();
-                let found = locate_first(settings, dynamics, (step_a, step_b), stages, &functions)
+                let trials = Trials::Stages(leg.last_stages.as_ref());
+                let found = locate_first(settings, dynamics, (step_a, step_b), trials, &functions)
                     .map_err(|f| self.leg_failure(&phase.name, f, &last))?;
                 match found {
                     Some(found) => {

@@ -10,7 +10,7 @@
 use super::{Runner, SimError};
 use crate::scenario::MAX_STORED_STEPS;
 use crate::sim::dynamics::{Dynamics, StateVector};
-use crate::sim::integrate::{Leg, integrate_leg};
+use crate::sim::integrate::{Leg, LegOptions, integrate_leg};
 use crate::sim::record::Sample;
 
 impl Runner<'_> {
@@ -40,9 +40,9 @@ impl Runner<'_> {
                 let y = if t == tb {
                     yb
                 } else {
-                    let one =
-                        integrate_leg(&self.sc.solver, dynamics, (ta, ya), t, &[], Some(t - ta))
-                            .map_err(|f| self.leg_failure(phase, f, &ya))?;
+                    let step = LegOptions::first_step(Some(t - ta));
+                    let one = integrate_leg(&self.sc.solver, dynamics, (ta, ya), t, &[], step)
+                        .map_err(|f| self.leg_failure(phase, f, &ya))?;
                     one.states.last().copied().unwrap_or(ya)
                 };
                 if self.traj.dense.len() as u64 >= MAX_STORED_STEPS {

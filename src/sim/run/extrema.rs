@@ -15,11 +15,12 @@
 //! again.
 
 use super::{Runner, SimError};
-use crate::scenario::{Direction, QuantityName};
+use crate::scenario::{Direction, Location, Method, QuantityName};
+use crate::sim::continuous_extension::DenseStep;
 use crate::sim::dynamics::{Dynamics, StateVector};
 use crate::sim::events::crosses;
-use crate::sim::integrate::{EventFunction, Leg, StepPoint};
-use crate::sim::locate::locate_first;
+use crate::sim::integrate::{EventFunction, Leg, LegFailure, LegOptions, StepPoint, integrate_leg};
+use crate::sim::locate::{Trials, extension_of, locate_first};
 use crate::sim::record::Sample;
 
 /// Time step of the central difference along the flow, s.
@@ -126,7 +127,12 @@ impl Runner<'_> {
                     continue;
                 }
                 let step = (points[i], points[i + 1]);
-                let found = locate_first(&self.sc.solver, dynamics, step, None, &[&slope])
+                let extension = (self.step_extension(leg, i, dynamics))
+                    .map_err(|f| self.leg_failure(phase, f, &points[i].y))?;
+                let trials = extension
+                    .as_ref()
+                    .map_or(Trials::Stages(None), Trials::Extension);
+                let found = locate_first(&self.sc.solver, dynamics, step, trials, &[&slope])
                     .map_err(|f| self.leg_failure(phase, f, &points[i].y))?;
                 if let Some(found) = found {
                     let sample = Sample::observe(found.time_s, k, &found.state, dynamics);
@@ -135,5 +141,45 @@ impl Runner<'_> {
             }
         }
         Ok(())
+    }
+
+    /// The continuous extension of `leg`'s accepted step from point `i` to point `i + 1`
+    /// (the whole step, also when a located event cut it short), from that step taken again
+    /// from point `i` with its stages kept (twelve evaluations: the step was accepted, so
+    /// it is taken again as it was); `None` where the settings locate on exact trial steps.
+    fn step_extension(
+        &self,
+        leg: &Leg,
+        i: usize,
+        dynamics: &Dynamics<'_>,
+    ) -> Result<Option<DenseStep>, LegFailure> {
+        let settings = &self.sc.solver;
+        if (settings.method, settings.location) != (Method::Dop853, Location::Interpolant) {
+            return Ok(None);
+        }
+        let a = leg.point(i);
+        let t_b = leg.times[i + 1];
+        let again = LegOptions {
+            first_step: Some(t_b - a.t),
+            keep_last_stages: true,
+        };
+        let one = integrate_leg(settings, dynamics, (a.t, a.y), t_b, &[], again)?;
+        let (Some(stages), Some(&y_b), [_, _]) = (
+            one.last_stages.as_ref(),
+            one.states.last(),
+            one.times.as_slice(),
+        ) else {
+            return Ok(None);
+        };
+        let Some(fa) = one.rates[0].or(a.f) else {
+            return Ok(None);
+        };
+        Ok(extension_of(
+            settings,
+            dynamics,
+            (&a, &fa),
+            (t_b, &y_b),
+            stages,
+        ))
     }
 }
