@@ -51,13 +51,56 @@ pub const SUBSONIC_FORM_DRAG: f64 = 0.001;
 /// Value of `sub` below `SUBSONIC_LIMIT`, of `sup` above `SUPERSONIC_LIMIT`, and between them the
 /// cubic Hermite polynomial through both ends' values and slopes, so the result is
 /// C1-continuous in Mach number ([`smooth::hermite_join`]); `branch` picks the formula
-/// (`mach` itself off a leg).
-pub fn bridged(
+/// (`mach` itself off a leg). `join` holds what the bridge reads at its ends, made once of
+/// the same `sub` and `sup` ([`bridge`]).
+fn bridged(
+    join: &smooth::Join,
     (mach, branch): (f64, f64),
     sub: impl Fn(f64) -> f64,
     sup: impl Fn(f64) -> f64,
 ) -> f64 {
-    smooth::hermite_join(mach, branch, (SUBSONIC_LIMIT, SUPERSONIC_LIMIT), sub, sup)
+    join.value(mach, branch, sub, sup)
+}
+
+/// The join [`bridged`] reads for the formulas `sub` and `sup`.
+fn bridge(sub: impl Fn(f64) -> f64, sup: impl Fn(f64) -> f64) -> smooth::Join {
+    smooth::Join::new((SUBSONIC_LIMIT, SUPERSONIC_LIMIT), sub, sup)
+}
+
+/// No drag or lift (a subsonic formula of the terms that have none).
+fn none(_mach: f64) -> f64 {
+    0.0
+}
+
+/// A surface's subsonic form drag on planform area ([`SUBSONIC_FORM_DRAG`]).
+fn form_drag(_mach: f64) -> f64 {
+    SUBSONIC_FORM_DRAG
+}
+
+/// Supersonic wave drag of a surface of wave-drag factor `factor` on planform area:
+/// factor / beta (Section IV).
+fn surface_wave(factor: f64) -> impl Fn(f64) -> f64 {
+    move |m| factor / beta(m)
+}
+
+/// Supersonic induced drag on wing area per rad^2: k / beta (Section V).
+fn induced(k: f64) -> impl Fn(f64) -> f64 {
+    move |m| k / beta(m)
+}
+
+/// Supersonic wing lift slope on wing area, per rad: 4 / beta (Section V).
+fn supersonic_lift_slope(mach: f64) -> f64 {
+    4.0 / beta(mach)
+}
+
+/// Subsonic wing lift slope on wing area, per rad, of aspect ratio `aspect` and squared
+/// half-chord sweep tangent `tan2`: Helmbold-Diederich, 2 pi A / (2 + sqrt(4 + A^2 (1 - M^2 +
+/// tan^2 Lambda_c/2))) (USAF DATCOM 4.1.3.2, Eq. 4.1.3.2-a with kappa = 1).
+fn subsonic_lift_slope(aspect: f64, tan2: f64) -> impl Fn(f64) -> f64 {
+    move |m| {
+        let root = (4.0 + aspect * aspect * (1.0 - m * m + tan2)).sqrt();
+        2.0 * std::f64::consts::PI * aspect / (2.0 + root)
+    }
 }
 
 /// The build-up's joins under base correlation `base`, increasing ([`BuildUp::joins`]).
@@ -360,28 +403,101 @@ pub struct BuildUp {
     /// increasing ([`MachPiece`]): the transonic bridge's ends and the base correlation's
     /// joins.
     pub joins: Vec<f64>,
-    /// The tangent of the wing's half-chord sweep, tan(Lambda_LE) - (c_r - c_t) / (2 b/2)
-    /// (the subsonic lift slope's; 0 without a wing), computed once from the geometry.
-    tan_half_chord_sweep: f64,
+    /// What the component models read of the geometry, computed once from it.
+    derived: Derived,
+}
+
+/// The quantities of a build-up's geometry its component models read at every evaluation,
+/// computed once (each the expression it stands for, so the models' values are the same bit
+/// for bit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Derived {
+    /// The reference area's d^2, m^2.
+    d2: f64,
+    /// The body's wetted area, m^2 ([`crate::geometry::Body::wetted_area_m2`]).
+    body_wetted_m2: f64,
+    tail: Option<SurfaceConstants>,
+    wing: Option<SurfaceConstants>,
+    /// Wing area on d^2 (0 without a wing).
+    wing_on_d2: f64,
+    /// The wing's aspect ratio (2 b/2)^2 / S (0 without a wing).
+    aspect: f64,
+    /// The square of the tangent of the wing's half-chord sweep, tan(Lambda_LE) - (c_r -
+    /// c_t) / (2 b/2) (the subsonic lift slope's; 0 without a wing).
+    tan2_half_chord_sweep: f64,
+    /// The transonic bridges of the nose wave drag, the induced drag and the lift slope.
+    nose_bridge: smooth::Join,
+    induced_bridge: smooth::Join,
+    lift_bridge: smooth::Join,
+}
+
+/// One surface's constants in the drag build-up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SurfaceConstants {
+    /// Mean chord (c_r + c_t) / 2, m: the length of its Reynolds number.
+    mean_chord_m: f64,
+    /// Planform area on d^2.
+    on_d2: f64,
+    /// Its wave-drag factor 16/3 (t/c)^2 ([`wave_drag_factor`]).
+    wave_factor: f64,
+    /// The transonic bridge of its wave drag.
+    wave_bridge: smooth::Join,
+}
+
+impl Derived {
+    fn of(geometry: &Geometry, nose_wave: &MachSeries, induced_factor: f64) -> Derived {
+        let d2 = geometry.body.diameter_m.powi(2);
+        let surface = |s: &Surface| {
+            let wave_factor = wave_drag_factor(s.thickness_ratio);
+            SurfaceConstants {
+                mean_chord_m: 0.5 * (s.root_chord_m + s.tip_chord_m()),
+                on_d2: s.area_m2 / d2,
+                wave_factor,
+                wave_bridge: bridge(form_drag, surface_wave(wave_factor)),
+            }
+        };
+        let tan_half_chord_sweep = geometry.wing.map_or(0.0, |w| {
+            w.leading_edge_sweep_rad.tan()
+                - (w.root_chord_m - w.tip_chord_m()) / (2.0 * w.panel_span_m)
+        });
+        let aspect = geometry.wing.map_or(0.0, |w| {
+            let span = 2.0 * w.panel_span_m;
+            span * span / w.area_m2
+        });
+        let tan2_half_chord_sweep = tan_half_chord_sweep.powi(2);
+        Derived {
+            d2,
+            body_wetted_m2: geometry.body.wetted_area_m2(),
+            tail: geometry.tail.as_ref().map(surface),
+            wing: geometry.wing.as_ref().map(surface),
+            wing_on_d2: geometry.wing.map_or(0.0, |w| w.area_m2) / d2,
+            aspect,
+            tan2_half_chord_sweep,
+            nose_bridge: bridge(none, |m| nose_wave.value(m)),
+            induced_bridge: bridge(none, induced(induced_factor)),
+            lift_bridge: bridge(
+                subsonic_lift_slope(aspect, tan2_half_chord_sweep),
+                supersonic_lift_slope,
+            ),
+        }
+    }
 }
 
 impl BuildUp {
     /// The build-up of `geometry` with `options`; fails where the nose cone's shock detaches.
     pub fn new(geometry: Geometry, options: &BuildUpOptions) -> Result<Self, String> {
+        let nose_wave = nose_series(geometry.body.nose_half_angle_rad(), options.nose)?;
         Ok(BuildUp {
             geometry,
             friction: options.friction,
-            nose_wave: nose_series(geometry.body.nose_half_angle_rad(), options.nose)?,
+            derived: Derived::of(&geometry, &nose_wave, options.induced_factor),
+            nose_wave,
             base: options.base,
             nose: options.nose,
             induced_factor: options.induced_factor,
             evaluation: options.evaluation,
             table: LazyTable::default(),
             joins: mach_joins(options.base),
-            tan_half_chord_sweep: geometry.wing.map_or(0.0, |w| {
-                w.leading_edge_sweep_rad.tan()
-                    - (w.root_chord_m - w.tip_chord_m()) / (2.0 * w.panel_span_m)
-            }),
         })
     }
 
@@ -401,7 +517,7 @@ impl BuildUp {
 
     /// C_D0, K and Lambda at `c` from the component models (Sections IV-V), on d^2.
     fn exact_incidence_terms(&self, c: &FlightCondition) -> LinearInIncidence {
-        let to_d2 = self.geometry.wing.map_or(0.0, |w| w.area_m2) / self.d2();
+        let to_d2 = self.derived.wing_on_d2;
         LinearInIncidence {
             zero_lift: self.zero_lift_drag(c).zero_lift(),
             induced_per_alpha2: self.induced_per_alpha2(c) * to_d2,
@@ -444,11 +560,10 @@ impl BuildUp {
 
     /// The skin-friction drag of body, wing and tail at `c`, on d^2.
     pub fn friction_drag(&self, c: &FlightCondition) -> f64 {
-        let g = &self.geometry;
-        let surface = |s: &Option<Surface>| s.as_ref().map_or(0.0, |s| self.surface_friction(s, c));
-        self.friction_coefficient(c, g.body.length_m) * g.body.wetted_area_m2() / self.d2()
-            + surface(&g.wing)
-            + surface(&g.tail)
+        let d = &self.derived;
+        let surface =
+            |s: &Option<SurfaceConstants>| s.map_or(0.0, |s| self.surface_friction(&s, c));
+        self.body_friction(c) + surface(&d.wing) + surface(&d.tail)
     }
 
     /// The Mach numbers at which the build-up is not smooth (C1 at most): the transonic
@@ -482,7 +597,7 @@ impl BuildUp {
     }
 
     fn d2(&self) -> f64 {
-        self.geometry.body.diameter_m.powi(2)
+        self.derived.d2
     }
 
     fn friction_coefficient(&self, c: &FlightCondition, length_m: f64) -> f64 {
@@ -494,18 +609,27 @@ impl BuildUp {
         }
     }
 
+    /// The body's skin-friction drag on d^2 (C_f at its length, on its wetted area).
+    fn body_friction(&self, c: &FlightCondition) -> f64 {
+        let length_m = self.geometry.body.length_m;
+        self.friction_coefficient(c, length_m) * self.derived.body_wetted_m2 / self.d2()
+    }
+
     /// A surface's skin-friction drag on d^2 (C_f at its mean chord, on planform area).
-    fn surface_friction(&self, s: &Surface, c: &FlightCondition) -> f64 {
-        let mean_chord = 0.5 * (s.root_chord_m + s.tip_chord_m());
-        self.friction_coefficient(c, mean_chord) * (s.area_m2 / self.d2())
+    fn surface_friction(&self, s: &SurfaceConstants, c: &FlightCondition) -> f64 {
+        self.friction_coefficient(c, s.mean_chord_m) * s.on_d2
     }
 
     /// Friction plus wave (supersonic) or form (subsonic) drag of a surface, on d^2.
-    fn surface_terms(&self, s: &Surface, c: &FlightCondition) -> (f64, f64) {
-        let to_d2 = s.area_m2 / self.d2();
+    fn surface_terms(&self, s: &SurfaceConstants, c: &FlightCondition) -> (f64, f64) {
         let friction = self.surface_friction(s, c);
-        let factor = wave_drag_factor(s.thickness_ratio);
-        let wave = bridged(c.machs(), |_| SUBSONIC_FORM_DRAG, |m| factor / beta(m)) * to_d2;
+        let wave = bridged(
+            &s.wave_bridge,
+            c.machs(),
+            form_drag,
+            surface_wave(s.wave_factor),
+        );
+        let wave = wave * s.on_d2;
         (friction, wave)
     }
 
@@ -522,18 +646,18 @@ impl BuildUp {
     /// Every drag component at `c` but the induced drag (none of them depends on the
     /// incidence), on d^2.
     fn zero_lift_drag(&self, c: &FlightCondition) -> DragBreakdown {
-        let g = &self.geometry;
         let mut out = DragBreakdown {
-            body_friction: self.friction_coefficient(c, g.body.length_m) * g.body.wetted_area_m2()
-                / self.d2(),
-            nose_wave: bridged(c.machs(), |_| 0.0, |m| self.nose_wave.value(m)) * FRAC_PI_4,
+            body_friction: self.body_friction(c),
+            nose_wave: bridged(&self.derived.nose_bridge, c.machs(), none, |m| {
+                self.nose_wave.value(m)
+            }) * FRAC_PI_4,
             base: -self.base.coefficient_on(c.mach, c.branch_mach) * FRAC_PI_4,
             ..DragBreakdown::default()
         };
-        if let Some(t) = &g.tail {
+        if let Some(t) = &self.derived.tail {
             (out.tail_friction, out.tail_wave) = self.surface_terms(t, c);
         }
-        if let Some(w) = &g.wing {
+        if let Some(w) = &self.derived.wing {
             (out.wing_friction, out.wing_wave) = self.surface_terms(w, c);
         }
         out
@@ -542,30 +666,24 @@ impl BuildUp {
     /// The wing's induced drag on wing area per rad^2 of incidence, K / beta supersonic and
     /// none subsonic (Section V), bridged between.
     fn induced_per_alpha2(&self, c: &FlightCondition) -> f64 {
-        let k = self.induced_factor;
-        bridged(c.machs(), |_| 0.0, |m| k / beta(m))
+        let induced = induced(self.induced_factor);
+        bridged(&self.derived.induced_bridge, c.machs(), none, induced)
     }
 
     /// Wing lift slope on wing area, per rad: 4/beta supersonic (Section V); Helmbold-Diederich
-    /// subsonic, 2 pi A / (2 + sqrt(4 + A^2 (1 - M^2 + tan^2 Lambda_c/2))) (USAF DATCOM
-    /// 4.1.3.2, Eq. 4.1.3.2-a with kappa = 1); bridged between.
+    /// subsonic ([`subsonic_lift_slope`]); bridged between.
     pub fn wing_lift_slope(&self, mach: f64) -> f64 {
         self.wing_lift_slope_on((mach, mach))
     }
 
     /// [`Self::wing_lift_slope`] at `mach` with the formula `branch` picks ([`bridged`]).
     fn wing_lift_slope_on(&self, machs: (f64, f64)) -> f64 {
-        let Some(w) = &self.geometry.wing else {
+        if self.geometry.wing.is_none() {
             return 0.0;
-        };
-        let span = 2.0 * w.panel_span_m;
-        let aspect = span * span / w.area_m2;
-        let subsonic = |m: f64| {
-            let tan_half_chord = self.tan_half_chord_sweep;
-            let root = (4.0 + aspect * aspect * (1.0 - m * m + tan_half_chord.powi(2))).sqrt();
-            2.0 * std::f64::consts::PI * aspect / (2.0 + root)
-        };
-        bridged(machs, subsonic, |m| 4.0 / beta(m))
+        }
+        let d = &self.derived;
+        let subsonic = subsonic_lift_slope(d.aspect, d.tan2_half_chord_sweep);
+        bridged(&d.lift_bridge, machs, subsonic, supersonic_lift_slope)
     }
 
     /// C_L on d^2 at Mach `mach` and wing incidence `alpha_rad` (Section V).

@@ -12,7 +12,7 @@
 /// Mach range (`crate::aero::MachPiece`) passes a Mach number inside its piece, so every
 /// step it takes sees one smooth formula, continued past the piece's ends: the bridge as
 /// its own cubic, `left` and `right` by their second-order Taylor polynomials at `x0` and
-/// `x1` (`continued`), never evaluated outside their own side of the gap.
+/// `x1` (`continuation`), never evaluated outside their own side of the gap.
 pub fn hermite_join(
     x: f64,
     branch: f64,
@@ -24,37 +24,122 @@ pub fn hermite_join(
         return if x <= x0 {
             left(x)
         } else {
-            continued(&left, x0, -1.0, x)
+            continuation(&left, x0, -1.0).at(x0, x)
         };
     }
     if branch >= x1 {
         return if x >= x1 {
             right(x)
         } else {
-            continued(&right, x1, 1.0, x)
+            continuation(&right, x1, 1.0).at(x1, x)
         };
     }
+    let (a, b) = bridge_ends((x0, x1), &left, &right);
+    hermite(x, a, b)
+}
+
+/// A [`hermite_join`] of two fixed formulas with what it reads at the gap's ends (the
+/// bridge's end values and slopes, the formulas' continuations) computed once:
+/// [`Join::value`] is `hermite_join` bit for bit, evaluating a formula only at `x` on its
+/// own side.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Join {
+    x0: f64,
+    x1: f64,
+    bridge: ((f64, f64, f64), (f64, f64, f64)),
+    left: Taylor,
+    right: Taylor,
+}
+
+impl Join {
+    /// The join of `left` (up to `x0`) and `right` (from `x1`).
+    pub fn new(
+        (x0, x1): (f64, f64),
+        left: impl Fn(f64) -> f64,
+        right: impl Fn(f64) -> f64,
+    ) -> Join {
+        Join {
+            x0,
+            x1,
+            bridge: bridge_ends((x0, x1), &left, &right),
+            left: continuation(&left, x0, -1.0),
+            right: continuation(&right, x1, 1.0),
+        }
+    }
+
+    /// [`hermite_join`] at `x` with the formula `branch` picks; `left` and `right` must be
+    /// the formulas the join was made of.
+    pub fn value(
+        &self,
+        x: f64,
+        branch: f64,
+        left: impl Fn(f64) -> f64,
+        right: impl Fn(f64) -> f64,
+    ) -> f64 {
+        let (x0, x1) = (self.x0, self.x1);
+        if branch <= x0 {
+            return if x <= x0 {
+                left(x)
+            } else {
+                self.left.at(x0, x)
+            };
+        }
+        if branch >= x1 {
+            return if x >= x1 {
+                right(x)
+            } else {
+                self.right.at(x1, x)
+            };
+        }
+        hermite(x, self.bridge.0, self.bridge.1)
+    }
+}
+
+/// The bridge's ends: each formula's value at its end of the gap and its slope there by a
+/// central difference.
+fn bridge_ends(
+    (x0, x1): (f64, f64),
+    left: &impl Fn(f64) -> f64,
+    right: &impl Fn(f64) -> f64,
+) -> ((f64, f64, f64), (f64, f64, f64)) {
     let h = 1e-6 * (x1 - x0).max(1e-3);
     let d0 = (left(x0 + h) - left(x0 - h)) / (2.0 * h);
     let d1 = (right(x1 + h) - right(x1 - h)) / (2.0 * h);
-    hermite(x, (x0, left(x0), d0), (x1, right(x1), d1))
+    ((x0, left(x0), d0), (x1, right(x1), d1))
 }
 
-/// Difference step of [`continued`]'s one-sided derivatives.
+/// Difference step of [`continuation`]'s one-sided derivatives.
 const CONTINUATION_STEP: f64 = 1e-3;
 
+/// A formula's second-order Taylor polynomial at the end of its interval: value, slope and
+/// curvature there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Taylor {
+    value: f64,
+    slope: f64,
+    curvature: f64,
+}
+
+impl Taylor {
+    /// f(e) + f'(e) (x - e) + f''(e) (x - e)^2 / 2.
+    fn at(&self, e: f64, x: f64) -> f64 {
+        let u = x - e;
+        self.value + u * (self.slope + 0.5 * u * self.curvature)
+    }
+}
+
 /// `f` continued past the end `e` of its interval by its second-order Taylor polynomial
-/// there, f(e) + f'(e) (x - e) + f''(e) (x - e)^2 / 2, with f' and f'' from one-sided
-/// second-order differences taken on the interval's side (`side` = -1 when the interval
-/// lies below `e`, +1 above): C2 where the formula meets its continuation, and `f` is
-/// never evaluated outside its interval.
-fn continued(f: &impl Fn(f64) -> f64, e: f64, side: f64, x: f64) -> f64 {
+/// there, with f' and f'' from one-sided second-order differences taken on the interval's
+/// side (`side` = -1 when the interval lies below `e`, +1 above): C2 where the formula meets
+/// its continuation, and `f` is never evaluated outside its interval.
+fn continuation(f: &impl Fn(f64) -> f64, e: f64, side: f64) -> Taylor {
     let d = side * CONTINUATION_STEP;
     let (f0, f1, f2) = (f(e), f(e + d), f(e + 2.0 * d));
-    let slope = (-3.0 * f0 + 4.0 * f1 - f2) / (2.0 * d);
-    let curvature = (f0 - 2.0 * f1 + f2) / (d * d);
-    let u = x - e;
-    f0 + u * (slope + 0.5 * u * curvature)
+    Taylor {
+        value: f0,
+        slope: (-3.0 * f0 + 4.0 * f1 - f2) / (2.0 * d),
+        curvature: (f0 - 2.0 * f1 + f2) / (d * d),
+    }
 }
 
 /// Cubic Hermite polynomial on [x0, x1] with values y and slopes d at the ends.
