@@ -516,6 +516,11 @@ impl BuildUp {
     }
 
     /// C_D0, K and Lambda at `c` from the component models (Sections IV-V), on d^2.
+    ///
+    /// Out of line: inlined into [`Self::incidence_terms`], the tabulated evaluation's
+    /// fall-back above its table, it made every tabulated evaluation dearer (measured: 2 %
+    /// more instructions in a tabulated A-III trajectory, 1 % fewer in an exact one
+    /// out of line).
     fn exact_incidence_terms(&self, c: &FlightCondition) -> LinearInIncidence {
         let to_d2 = self.derived.wing_on_d2;
         LinearInIncidence {
