@@ -676,7 +676,8 @@ impl BuildUp {
     }
 
     /// Wing lift slope on wing area, per rad: 4/beta supersonic (Section V); Helmbold-Diederich
-    /// subsonic ([`subsonic_lift_slope`]); bridged between.
+    /// subsonic, 2 pi A / (2 + sqrt(4 + A^2 (1 - M^2 + tan^2 Lambda_c/2))) (USAF DATCOM
+    /// 4.1.3.2, Eq. 4.1.3.2-a with kappa = 1); bridged between.
     pub fn wing_lift_slope(&self, mach: f64) -> f64 {
         self.wing_lift_slope_on((mach, mach))
     }
