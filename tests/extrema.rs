@@ -68,3 +68,22 @@ fn the_maximum_altitude_between_steps_is_the_closed_form_summit() {
     let slowest = value(&yaml, QuantityName::Velocity, "flight.min");
     assert!(((slowest - v) / v).abs() < 1e-9, "{slowest} vs {v}");
 }
+
+/// On exact trial steps (`solver.location: exact_step`) the summit is found as on the
+/// default continuous extension, to 1e-9 relative, and the two agree to 1e-11.
+#[test]
+fn the_summit_on_exact_trial_steps_agrees_with_the_continuous_extension() {
+    let records = "  - { quantity: altitude, at: max }";
+    let on_extension = shot(records);
+    let on_exact_steps =
+        on_extension.replace("phases:\n", "solver: { location: exact_step }\nphases:\n");
+    assert_ne!(on_extension, on_exact_steps);
+    let v = 1000.0 * std::f64::consts::FRAC_1_SQRT_2;
+    let summit = v * v / (2.0 * G);
+    let a = value(&on_extension, QuantityName::Altitude, "max");
+    let b = value(&on_exact_steps, QuantityName::Altitude, "max");
+    for y in [a, b] {
+        assert!(((y - summit) / summit).abs() < 1e-9, "{y} vs {summit}");
+    }
+    assert!(((a - b) / summit).abs() < 1e-11, "{a} vs {b}");
+}
