@@ -521,6 +521,7 @@ impl BuildUp {
     /// fall-back above its table, it made every tabulated evaluation dearer (measured: 2 %
     /// more instructions in a tabulated A-III trajectory, 1 % fewer in an exact one
     /// out of line).
+    #[inline(never)]
     fn exact_incidence_terms(&self, c: &FlightCondition) -> LinearInIncidence {
         let to_d2 = self.derived.wing_on_d2;
         LinearInIncidence {
