@@ -93,7 +93,8 @@ enum Command {
         #[arg(long)]
         allow_outside_tree: bool,
     },
-    /// Parse and validate scenario files without running them.
+    /// Parse and validate scenario files without running them (files or folders, as for
+    /// `run`).
     Check {
         #[arg(required = true)]
         files: Vec<PathBuf>,
@@ -598,10 +599,23 @@ fn merge(studies: &[PathBuf], reports: &Path, options: &scenario::LoadOptions) -
     studies_end(out, tally, code)
 }
 
-fn check(files: &[PathBuf], options: &scenario::LoadOptions, set: &[Override]) -> ExitCode {
+fn check(
+    paths: &[PathBuf],
+    allow_outside_tree: bool,
+    options: &scenario::LoadOptions,
+    set: &[Override],
+) -> ExitCode {
+    // Folders are searched as `run` searches them, so `check DIR` checks what `run DIR` runs.
+    let files = match suite::scenario_files(paths, allow_outside_tree) {
+        Ok(f) => f,
+        Err(e) => {
+            say!("error: {}", text::message(&e));
+            return ExitCode::from(2);
+        }
+    };
     let mut bad = false;
     let mut out = Printer::new(std::io::stdout().lock());
-    for f in files {
+    for f in &files {
         match load_with_overrides(f, options, set) {
             Ok(sc) => match study::load(f, options) {
                 Ok(Some(s)) => out.line(&format!(
@@ -911,7 +925,12 @@ fn main() -> ExitCode {
             allow_outside_tree,
             set,
         }) => match overrides(&set) {
-            Ok(set) => check(&files, &load_options(allow_outside_tree), &set),
+            Ok(set) => check(
+                &files,
+                allow_outside_tree,
+                &load_options(allow_outside_tree),
+                &set,
+            ),
             Err(code) => code,
         },
         Some(Command::Inspect(args)) => printed(inspect(&args), 2),

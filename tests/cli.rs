@@ -133,6 +133,44 @@ fn check_accepts_the_bundled_scenarios_and_schema_is_json() {
     assert!(schema["properties"]["phases"].is_object(), "{schema}");
 }
 
+/// `check` takes folders as `run` does: `check scenarios/thesis/audit` checks every scenario
+/// file in it, one `ok:` line each, and a folder with none is an error naming it.
+#[test]
+fn check_searches_folders_as_run_does() {
+    let folder = "scenarios/thesis/audit";
+    let mut files: Vec<String> = std::fs::read_dir(folder)
+        .map(|d| {
+            d.flatten()
+                .map(|e| e.path().display().to_string())
+                .filter(|p| p.ends_with(".yaml"))
+                .collect()
+        })
+        .unwrap_or_default();
+    files.sort();
+    assert!(files.len() >= 2, "{files:?}");
+    let out = wingrange(&["check", folder]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let checked: Vec<&str> = stdout
+        .lines()
+        .filter_map(|l| l.strip_prefix("ok: "))
+        .filter_map(|l| l.split(" (").next())
+        .collect();
+    assert_eq!(checked, files, "{stdout}");
+    let empty = temp_dir("check-empty");
+    let _ = std::fs::create_dir_all(&empty);
+    let out = wingrange(&["check", empty.to_str().unwrap_or_default()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("no scenario file"), "{stderr}");
+    let _ = std::fs::remove_dir_all(&empty);
+}
+
 /// A run killed at any moment (SIGKILL) leaves every report either the previous run's or the
 /// new one's, complete: outputs are written to a temporary file and renamed. A temporary
 /// that a kill leaves behind is hidden and removed by the next run.

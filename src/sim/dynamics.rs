@@ -233,7 +233,13 @@ impl<'a> Dynamics<'a> {
         } else {
             let (sin, cos) = s.flight_path_angle_rad.sin_cos();
             let earth = self.environment.earth;
-            let (thrust_sin, thrust_cos) = f.thrust_angle_rad.sin_cos();
+            // The thrust is along the flight path except under attitude guidance: sin 0 and
+            // cos 0 exactly, without the call.
+            let (thrust_sin, thrust_cos) = if f.thrust_angle_rad == 0.0 {
+                (0.0, 1.0)
+            } else {
+                f.thrust_angle_rad.sin_cos()
+            };
             let dv = (f.thrust_n * thrust_cos - f.drag_n) / m - f.gravity_m_s2 * sin;
             let dtheta = match self.mode.held_turn_rate() {
                 Some(rate) => rate,
