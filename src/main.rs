@@ -236,12 +236,9 @@ fn run(
     shard: Option<study::shard::Shard>,
     after: After<'_>,
 ) -> ExitCode {
-    let files = match suite::scenario_files(paths, allow_outside_tree) {
+    let files = match scenario_files(paths, allow_outside_tree) {
         Ok(f) => f,
-        Err(e) => {
-            say!("error: {}", text::message(&e));
-            return ExitCode::from(2);
-        }
+        Err(code) => return code,
     };
     let options = load_options(allow_outside_tree);
     let (studies, files) = match split_studies(&files, &options) {
@@ -599,6 +596,15 @@ fn merge(studies: &[PathBuf], reports: &Path, options: &scenario::LoadOptions) -
     studies_end(out, tally, code)
 }
 
+/// The scenario files `paths` name (folders searched), or the exit code of bad input after
+/// saying why there are none.
+fn scenario_files(paths: &[PathBuf], allow_outside_tree: bool) -> Result<Vec<PathBuf>, ExitCode> {
+    suite::scenario_files(paths, allow_outside_tree).map_err(|e| {
+        say!("error: {}", text::message(&e));
+        ExitCode::from(2)
+    })
+}
+
 fn check(
     paths: &[PathBuf],
     allow_outside_tree: bool,
@@ -606,12 +612,9 @@ fn check(
     set: &[Override],
 ) -> ExitCode {
     // Folders are searched as `run` searches them, so `check DIR` checks what `run DIR` runs.
-    let files = match suite::scenario_files(paths, allow_outside_tree) {
+    let files = match scenario_files(paths, allow_outside_tree) {
         Ok(f) => f,
-        Err(e) => {
-            say!("error: {}", text::message(&e));
-            return ExitCode::from(2);
-        }
+        Err(code) => return code,
     };
     let mut bad = false;
     let mut out = Printer::new(std::io::stdout().lock());
