@@ -5,7 +5,7 @@ use super::dynamics::{Dynamics, LENGTH_SCALE_M, StateVector};
 use super::events::{StepEnd, excursion, scalar_excursion};
 use super::integrate::EventFunction;
 use crate::atmosphere::Piece;
-use crate::guidance::{Switch, SwitchValue};
+use crate::guidance::{Flight, Switch, SwitchValue};
 use crate::scenario::{Direction, EndCondition, Phase, Watched, event_names};
 use std::cell::Cell;
 use std::f64::consts::FRAC_PI_2;
@@ -37,18 +37,34 @@ enum Probe {
 }
 
 /// The values a leg's watches share: the speed of sound at the last few altitudes its
-/// watched Mach numbers were taken at, and the guidance's incidence at the last few states
-/// its watched incidences were. The ends of a leg's pieces of the Mach and incidence ranges
+/// watched Mach numbers were taken at, the guidance's incidence at the last few states
+/// its watched incidences were, and the flight condition at the last state a guidance
+/// switch was evaluated at. The ends of a leg's pieces of the Mach and incidence ranges
 /// (and a schedule's Mach nodes) read the same states (a step's end, and the probes of its
-/// rate), so each state's atmosphere and incidence are evaluated once, not once per watch.
-/// The values are the models' own, bit for bit.
+/// rate), and a mode's switches (alpha_max, the load limit, another mode's incidence) all
+/// read a step's end, so each state's atmosphere, incidence and flight condition are
+/// evaluated once, not once per watch. The values are the models' own, bit for bit.
 #[derive(Default)]
-pub struct LegMemo {
+pub struct LegMemo<'a> {
     sound_speeds: Recent<f64>,
     incidences: Recent<(f64, StateVector)>,
+    flight: Cell<Option<(f64, StateVector, Flight<'a>)>>,
 }
 
-impl LegMemo {
+impl<'a> LegMemo<'a> {
+    /// The flight condition `dynamics` reads at (`t`, `y`).
+    fn flight(&self, dynamics: &Dynamics<'a>, t: f64, y: &StateVector) -> Flight<'a> {
+        if let Some((tk, yk, flight)) = self.flight.get()
+            && tk == t
+            && yk == *y
+        {
+            return flight;
+        }
+        let (flight, _) = dynamics.flight(t, &dynamics.scaling.to_state(y));
+        self.flight.set(Some((t, *y, flight)));
+        flight
+    }
+
     /// The speed of sound at `altitude_m` in `air`, m/s.
     fn speed_of_sound(&self, air: &Piece, altitude_m: f64) -> f64 {
         (self.sound_speeds).get(altitude_m, || air.speed_of_sound(altitude_m))
@@ -98,7 +114,7 @@ impl<K: Copy + PartialEq> Recent<K> {
 /// One watched function of one leg.
 pub struct Watch<'a> {
     dynamics: &'a Dynamics<'a>,
-    memo: &'a LegMemo,
+    memo: &'a LegMemo<'a>,
     probe: Probe,
     direction: Direction,
     pub role: Role,
@@ -125,10 +141,7 @@ impl EventFunction for Watch<'_> {
                 };
                 observed - value
             }
-            Probe::Guidance(switch) => {
-                let (flight, _) = self.dynamics.flight(t, &s);
-                switch.value(&flight)
-            }
+            Probe::Guidance(switch) => switch.value(&self.memo.flight(self.dynamics, t, y)),
             Probe::Incidence { value_rad } => self.memo.incidence(self.dynamics, t, y) - value_rad,
         }
     }
@@ -215,7 +228,7 @@ pub fn watch_list<'a>(
     phase: &Phase,
     switches: &[Switch],
     dynamics: &'a Dynamics<'a>,
-    memo: &'a LegMemo,
+    memo: &'a LegMemo<'a>,
 ) -> Vec<Watch<'a>> {
     let quantity = |watched, value, direction, role| Watch {
         dynamics,
