@@ -605,12 +605,8 @@ fn scenario_files(paths: &[PathBuf], allow_outside_tree: bool) -> Result<Vec<Pat
     })
 }
 
-fn check(
-    paths: &[PathBuf],
-    allow_outside_tree: bool,
-    options: &scenario::LoadOptions,
-    set: &[Override],
-) -> ExitCode {
+fn check(paths: &[PathBuf], allow_outside_tree: bool, set: &[Override]) -> ExitCode {
+    let options = &load_options(allow_outside_tree);
     // Folders are searched as `run` searches them, so `check DIR` checks what `run DIR` runs.
     let files = match scenario_files(paths, allow_outside_tree) {
         Ok(f) => f,
@@ -928,12 +924,7 @@ fn main() -> ExitCode {
             allow_outside_tree,
             set,
         }) => match overrides(&set) {
-            Ok(set) => check(
-                &files,
-                allow_outside_tree,
-                &load_options(allow_outside_tree),
-                &set,
-            ),
+            Ok(set) => check(&files, allow_outside_tree, &set),
             Err(code) => code,
         },
         Some(Command::Inspect(args)) => printed(inspect(&args), 2),

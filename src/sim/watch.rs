@@ -126,9 +126,9 @@ pub struct Watch<'a> {
 
 impl EventFunction for Watch<'_> {
     fn value(&self, t: f64, y: &StateVector) -> f64 {
-        let s = self.dynamics.scaling.to_state(y);
         match self.probe {
             Probe::Quantity { watched, value } => {
+                let s = self.dynamics.scaling.to_state(y);
                 let observed = match watched {
                     Watched::Altitude => s.altitude_m,
                     Watched::Speed => s.velocity_m_s.abs(),
