@@ -24,11 +24,28 @@ pub fn departing_value(
     derivative: &mut dyn FnMut() -> StateVector,
 ) -> f64 {
     let g = event.value(t, y);
-    if g.abs() > ON_ROOT {
+    if !departs_from_root(g) {
         return g;
     }
-    let ahead = event.value(t + DEPARTURE_S, &(y + derivative() * DEPARTURE_S));
+    departed(event, (t, y), g, &derivative())
+}
+
+/// The value of `event`, whose value at (`t`, `y`) is `g` on its root, read 1 us ahead along
+/// the derivative `f` there ([`departing_value`]); `g` itself if that is not finite.
+pub fn departed(
+    event: &dyn EventFunction,
+    (t, y): (f64, &StateVector),
+    g: f64,
+    f: &StateVector,
+) -> f64 {
+    let ahead = event.value(t + DEPARTURE_S, &(y + f * DEPARTURE_S));
     if ahead.is_finite() { ahead } else { g }
+}
+
+/// Whether a function whose value is `g` at a step's start lies on its root there, so that
+/// [`departing_value`] reads it a moment ahead along the derivative.
+pub fn departs_from_root(g: f64) -> bool {
+    g.abs() <= ON_ROOT
 }
 
 /// Whether the step from `before` to `after` (values of watched - threshold) is a crossing

@@ -6,7 +6,7 @@
 
 use super::continuous_extension::{StageLog, Stages};
 use super::dynamics::{Dynamics, Forces, StateVector};
-use super::events::{StepEnd, crosses, departing_value};
+use super::events::{StepEnd, crosses, departed, departs_from_root};
 use crate::scenario::Direction;
 use crate::scenario::{Method, SolverSettings};
 use nalgebra::SVector;
@@ -143,14 +143,18 @@ impl Leg {
     /// end time was cut to reach it). Starting there instead of from the solver's initial
     /// guess saves the guess's two evaluations and the steps that grow from it.
     pub fn step_hint(&self) -> Option<f64> {
-        let n = self.times.len();
-        let step = |i: usize| self.times[i] - self.times[i - 1];
         match self.stop {
-            Stop::Event if n >= 2 => Some(step(n - 1)),
-            Stop::Reached if n >= 3 => Some(step(n - 2)),
-            _ => None,
+            Stop::Event => self.step_from_end(1),
+            Stop::Reached => self.step_from_end(2),
+            Stop::NonFinite => None,
         }
-        .filter(|h| h.is_finite() && *h > 0.0)
+    }
+
+    /// The length of the leg's `k`-th step from its end (1: the last), if it took that many.
+    pub fn step_from_end(&self, k: usize) -> Option<f64> {
+        let n = self.times.len();
+        let i = n.checked_sub(k).filter(|&i| i >= 1)?;
+        Some(self.times[i] - self.times[i - 1]).filter(|h| h.is_finite() && *h > 0.0)
     }
 }
 
@@ -167,6 +171,9 @@ struct Watcher<'a, 'b> {
     dynamics: &'a Dynamics<'a>,
     events: &'a [&'a dyn EventFunction],
     last: Vec<f64>,
+    /// Whether `last` holds a value on its root at the leg's start whose departing value
+    /// waits for the derivative there ([`start_values`]).
+    departures_pending: bool,
     /// The last accepted point (the leg's start at first).
     previous: (f64, StateVector),
     /// The derivative at each accepted point, the leg's start first ([`Leg::rates`]).
@@ -199,6 +206,9 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
             *start = self.first.get().copied();
         }
         let before = self.rates.last().copied().flatten();
+        if self.departures_pending {
+            self.take_departures(before);
+        }
         self.rates.push(Some(*dy));
         let known = self.last_forces.get().filter(|(read, _)| *read == t);
         self.forces.push(known.map(|(_, forces)| forces));
@@ -226,6 +236,25 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
 }
 
 impl Watcher<'_, '_> {
+    /// The departing values ([`departing_value`]) of the functions on their root at the leg's
+    /// start, from the derivative there (`start`, the solver's first stage; an evaluation if it
+    /// is missing).
+    #[cold]
+    fn take_departures(&mut self, start: Option<StateVector>) {
+        let (t0, y0) = self.previous;
+        let f0 = start.unwrap_or_else(|| {
+            let mut f = StateVector::zeros();
+            self.dynamics.vector_derivative(t0, &y0, &mut f);
+            f
+        });
+        for (event, last) in self.events.iter().zip(self.last.iter_mut()) {
+            if departs_from_root(*last) {
+                *last = departed(*event, (t0, &y0), *last, &f0);
+            }
+        }
+        self.departures_pending = false;
+    }
+
     /// Keep the evaluation f(t, y) = `dy`, and its forces with the time the right-hand
     /// side read.
     fn note(&self, t: f64, dy: &StateVector, forces: (f64, Forces)) {
@@ -315,30 +344,15 @@ const NEVER_TEST_STIFFNESS: u32 = u32::MAX;
 /// breakpoint a few steps on.
 const TYPICAL_LEG_POINTS: usize = 8;
 
-/// The watched values at a leg's start as the watcher takes them ([`departing_value`]), the
-/// derivative there if it was needed (a value on its root), and the right-hand-side
-/// evaluations that took (none or one). A function whose excursions the first step's
-/// interpolant must show reads the derivative at the start from the solver's first stage
-/// ([`Watcher::first`]), computed anyway.
-fn start_values(
-    dynamics: &Dynamics<'_>,
-    (t0, y0): (f64, &StateVector),
-    events: &[&dyn EventFunction],
-) -> (Vec<f64>, Option<StateVector>, u64) {
-    let mut f0 = None;
-    let mut evaluations = 0;
-    let mut derivative = || {
-        *f0.get_or_insert_with(|| {
-            evaluations += 1;
-            let mut f = StateVector::zeros();
-            dynamics.vector_derivative(t0, y0, &mut f);
-            f
-        })
-    };
-    let values = (events.iter())
-        .map(|e| departing_value(*e, (t0, y0), &mut derivative))
-        .collect();
-    (values, f0, evaluations)
+/// The watched values at a leg's start, and whether one lies on its root
+/// ([`departs_from_root`]): its departing value ([`departing_value`]) needs the derivative at
+/// the start, which the watcher reads from the solver's first stage ([`Watcher::first`],
+/// computed anyway) as the first step is accepted, not from an evaluation of its own (a leg
+/// that starts at the breakpoint that ended the last one starts on that breakpoint's root).
+fn start_values((t0, y0): (f64, &StateVector), events: &[&dyn EventFunction]) -> (Vec<f64>, bool) {
+    let values: Vec<f64> = events.iter().map(|e| e.value(t0, y0)).collect();
+    let on_root = values.iter().any(|&g| departs_from_root(g));
+    (values, on_root)
 }
 
 /// Integrate from (`t0`, `y0`) to `t1`, stopping after the first step where an event fires,
@@ -351,9 +365,9 @@ pub fn integrate_leg(
     events: &[&dyn EventFunction],
     options: LegOptions,
 ) -> Result<Leg, LegFailure> {
-    let (start, f0, start_rhs) = start_values(dynamics, (t0, &y0), events);
+    let (start, on_root) = start_values((t0, &y0), events);
     let mut rates = Vec::with_capacity(TYPICAL_LEG_POINTS);
-    rates.push(f0);
+    rates.push(None);
     let mut forces = Vec::with_capacity(TYPICAL_LEG_POINTS);
     forces.push(None);
     let mut fired = false;
@@ -362,6 +376,7 @@ pub fn integrate_leg(
         dynamics,
         events,
         last: start,
+        departures_pending: on_root,
         previous: (t0, y0),
         rates: &mut rates,
         forces: &mut forces,
@@ -396,7 +411,7 @@ pub fn integrate_leg(
         times,
         states,
         stats: SolverStats {
-            rhs_evaluations: u64::from(stats.num_eval) + start_rhs,
+            rhs_evaluations: u64::from(stats.num_eval),
             accepted_steps: u64::from(stats.accepted_steps),
             rejected_steps: u64::from(stats.rejected_steps),
         },

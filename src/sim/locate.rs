@@ -53,12 +53,14 @@ const MAX_INTERPOLANT_ITERATIONS: usize = 60;
 /// Time offset of the central difference of g along the derivative, s.
 const DIFFERENCE_STEP_S: f64 = 1e-4;
 
-/// A located event: which function, when, the state there, and the work it took.
+/// A located event: which function, when, the state there, its derivative when the search
+/// read it (on the continuous extension, or the step's end), and the work it took.
 #[derive(Debug, Clone)]
 pub struct Located {
     pub index: usize,
     pub time_s: f64,
     pub state: StateVector,
+    pub rate: Option<StateVector>,
     pub stats: SolverStats,
 }
 
@@ -199,9 +201,14 @@ fn newton_step(
     (t, y, f): (f64, &StateVector, &StateVector),
     g: f64,
 ) -> Option<f64> {
+    Some(-g / rate_along(event, (t, y, f))).filter(|step| step.is_finite())
+}
+
+/// dg/dt at (`t`, `y`) along the derivative `f` there: the central difference
+/// (g(t + e, y + e f) - g(t - e, y - e f)) / 2e, e = [`DIFFERENCE_STEP_S`].
+pub fn rate_along(event: &dyn EventFunction, (t, y, f): (f64, &StateVector, &StateVector)) -> f64 {
     let e = DIFFERENCE_STEP_S;
-    let slope = (event.value(t + e, &(y + f * e)) - event.value(t - e, &(y - f * e))) / (2.0 * e);
-    Some(-g / slope).filter(|step| step.is_finite())
+    (event.value(t + e, &(y + f * e)) - event.value(t - e, &(y - f * e))) / (2.0 * e)
 }
 
 /// The end of one step as the search starts from it: the derivative at the step's start is
@@ -293,6 +300,21 @@ pub fn locate_first(
     }
     let (pa, fa) = with_derivative(StepPoint { f: fa, ..a }, dynamics, &mut stepper.stats);
     let (pb, fb) = with_derivative(b, dynamics, &mut stepper.stats);
+    let hermite = Hermite {
+        a: pa,
+        fa,
+        b: pb,
+        fb,
+    };
+    if let Some(index) = settled_at_end(events, &changing, &hermite) {
+        return Ok(Some(Located {
+            index,
+            time_s: pb.t,
+            state: pb.y,
+            rate: Some(fb),
+            stats: stepper.stats,
+        }));
+    }
     stepper.dense = match trials {
         Trials::Stages(Some(stages)) => {
             let dense = extension_of(settings, dynamics, (&pa, &fa), (pb.t, &pb.y), stages);
@@ -304,18 +326,36 @@ pub fn locate_first(
         Trials::Stages(None) => None,
         Trials::Extension(dense) => Some(*dense),
     };
-    let hermite = Hermite {
-        a: pa,
-        fa,
-        b: pb,
-        fb,
-    };
     let order = search_order(events, &changing, &hermite);
     let best = search_in_order(&mut stepper, events, &at_start, &order, b)?;
     Ok(best.map(|mut found| {
         found.stats = stepper.stats;
         found
     }))
+}
+
+/// The one function that changed sign over the step when the step's end is a state it
+/// settles for ([`EventFunction::settle_within_s`]): past its crossing, with the root at
+/// most that long before it (a Newton step from the exact end), and no other function
+/// crossing or making an excursion inside the step. A leg aimed at the end of its piece
+/// (`sim::run::aim`) ends so, and the search, the continuous extension's three evaluations
+/// included, is not needed.
+fn settled_at_end(
+    events: &[&dyn EventFunction],
+    changing: &[usize],
+    hermite: &Hermite,
+) -> Option<usize> {
+    let &[index] = changing else {
+        return None;
+    };
+    let event = events[index];
+    let within = event.settle_within_s()?;
+    let b = &hermite.b;
+    let step = newton_step(event, (b.t, &b.y, &hermite.fb), event.value(b.t, &b.y))?;
+    if !(-within..=0.0).contains(&step) || excursions(events, changing, hermite).next().is_some() {
+        return None;
+    }
+    Some(index)
 }
 
 /// One search of [`locate_first`]: the event, its first trial, and where its bracket ends
@@ -386,7 +426,7 @@ fn search_in_order(
             (end, g_end, y_end) = (found.time_s, g_found, found.state);
         }
         let (ta, _) = stepper.start;
-        let (time_s, state) = bracket(stepper, event, (ta, ga), (end, g_end, y_end), first)?;
+        let (time_s, state, rate) = bracket(stepper, event, (ta, ga), (end, g_end, y_end), first)?;
         let earlier = best
             .as_ref()
             .is_none_or(|f| (time_s, index) < (f.time_s, f.index));
@@ -395,6 +435,7 @@ fn search_in_order(
                 index,
                 time_s,
                 state,
+                rate,
                 stats: SolverStats::default(),
             });
         }
@@ -422,7 +463,7 @@ fn excursions<'e>(
 
 /// Shrink the bracket [`a`, `b`] of one event's crossing with trial states (the `stepper`'s:
 /// on the continuous extension or exact), starting from the trial `first`; returns the
-/// bracket's after-crossing end and its state. On exact trial steps an event that settles
+/// bracket's after-crossing end, its state and, when a trial read it, the derivative there. On exact trial steps an event that settles
 /// for less ([`EventFunction::settle_within_s`]) stops at the first exact state past its
 /// crossing whose Newton step puts the root no more than that before it.
 fn bracket(
@@ -431,9 +472,10 @@ fn bracket(
     mut lo: (f64, f64),
     (b, gb, mut yb): (f64, f64, StateVector),
     first: Option<f64>,
-) -> Result<(f64, StateVector), LegFailure> {
+) -> Result<(f64, StateVector, Option<StateVector>), LegFailure> {
     let direction = event.direction();
     let mut hi = (b, gb);
+    let mut fb = None;
     let mut kept_side = 0i8;
     // Far from t = 0 the bracket cannot shrink below a few ulps of t.
     let tolerance = EVENT_TIME_TOLERANCE_S.max(4.0 * f64::EPSILON * b.abs());
@@ -454,7 +496,7 @@ fn bracket(
         let g = event.value(t, &y);
         let past = illinois(&mut lo, &mut hi, (t, g), direction, &mut kept_side);
         if past {
-            yb = y;
+            (yb, fb) = (y, f);
         }
         if g == 0.0 {
             break;
@@ -467,5 +509,5 @@ fn bracket(
         }
         trial = f.and_then(|f| newton_trial(event, (t, &y, &f), g, past, tolerance));
     }
-    Ok((hi.0, yb))
+    Ok((hi.0, yb, fb))
 }

@@ -29,6 +29,7 @@ use crate::propulsion::{Segment, ThrustProgram};
 use crate::scenario::{EndCondition, Phase, PitchOver, Scenario, event_names};
 use std::f64::consts::FRAC_PI_2;
 
+mod aim;
 mod dense;
 mod extrema;
 mod leg_pieces;

@@ -179,6 +179,18 @@ impl EventFunction for Watch<'_> {
     /// will do, and up to [`MACH_JOIN_SETTLE_S`] past an end of the leg's piece of the Mach
     /// or incidence range.
     fn settle_within_s(&self) -> Option<f64> {
+        match (self.role, self.is_piece_join()) {
+            (Role::Breakpoint, true) => Some(MACH_JOIN_SETTLE_S),
+            (Role::Breakpoint, false) => Some(BREAKPOINT_SETTLE_S),
+            _ => None,
+        }
+    }
+}
+
+impl Watch<'_> {
+    /// Whether this is an end of the leg's piece of the Mach or incidence range, whose
+    /// formulas the leg continues past it.
+    fn is_piece_join(&self) -> bool {
         let join = matches!(
             self.probe,
             Probe::Quantity {
@@ -186,11 +198,14 @@ impl EventFunction for Watch<'_> {
                 ..
             } | Probe::Incidence { .. }
         );
-        match (self.role, self.continued && join) {
-            (Role::Breakpoint, true) => Some(MACH_JOIN_SETTLE_S),
-            (Role::Breakpoint, false) => Some(BREAKPOINT_SETTLE_S),
-            _ => None,
-        }
+        self.continued && join
+    }
+
+    /// The window past its crossing within which a state will do, for an end of the leg's
+    /// piece of the Mach or incidence range ([`MACH_JOIN_SETTLE_S`]): a leg may be aimed at
+    /// it (`sim::run::aim`). `None` for every other watch.
+    pub fn aim_window_s(&self) -> Option<f64> {
+        (self.role == Role::Breakpoint && self.is_piece_join()).then_some(MACH_JOIN_SETTLE_S)
     }
 }
 

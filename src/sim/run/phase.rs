@@ -6,6 +6,7 @@
 //! at the returned time and state; the phase's [`PhaseRecord`] carries the work of its legs
 //! and of its event location.
 
+use super::aim::{RatedPoint, aimed_end};
 use super::leg_pieces::LegPieces;
 use super::{
     LegStop, PITCH_OVER_DONE_RAD, PhaseLog, PitchingOver, Runner, SimError, enter, next_timed_stop,
@@ -38,6 +39,12 @@ struct PhaseFlight {
     reached_without_leg: Option<f64>,
     /// The pieces the next leg departs into, when a breakpoint has chosen them.
     next_pieces: Option<LegPieces>,
+    /// The derivative at (`t`, `y`), when the last leg's end or location read it.
+    rate: Option<StateVector>,
+    /// The last leg's start, with its derivative, if known ([`aimed_end`]).
+    last_start: Option<RatedPoint>,
+    /// Whether the last leg was aimed and ended before its join: the next one is not aimed.
+    aim_missed: bool,
     log: PhaseLog,
 }
 
@@ -91,6 +98,9 @@ impl Runner<'_> {
             step_hint: None,
             reached_without_leg: None,
             next_pieces: None,
+            rate: None,
+            last_start: None,
+            aim_missed: false,
             log: PhaseLog::default(),
         })
     }
@@ -135,9 +145,33 @@ impl Runner<'_> {
         let memo = LegMemo::default();
         let watch = watch_list(phase, &switches, &dynamics, &memo);
         let from = (flight.t, flight.y);
+        let start = (flight.rate).map(|f| RatedPoint {
+            t: flight.t,
+            y: flight.y,
+            f,
+        });
+        let aim = start
+            .filter(|_| !flight.aim_missed)
+            .and_then(|s| aimed_end(&watch, &s, flight.last_start.as_ref(), flight.step_hint))
+            .filter(|&aim| aim < t_stop);
+        flight.last_start = start;
+        let leg_stop = aim.unwrap_or(t_stop);
         let (leg, stop, location) =
-            self.fly_leg(phase, &dynamics, from, (t_stop, flight.step_hint), &watch)?;
-        flight.step_hint = leg.step_hint().or(flight.step_hint);
+            self.fly_leg(phase, &dynamics, from, (leg_stop, flight.step_hint), &watch)?;
+        // An aimed leg's last step was cut to reach the aimed time: the one before it is the
+        // controller's.
+        let cut = aim.is_some_and(|aim| leg.times.last() == Some(&aim));
+        let hint = if cut {
+            leg.step_from_end(2)
+        } else {
+            leg.step_hint()
+        };
+        flight.step_hint = hint.or(flight.step_hint);
+        flight.aim_missed = aim.is_some() && matches!(stop, LegStop::Reached);
+        flight.rate = match &stop {
+            LegStop::Located(found, _) => found.rate,
+            _ => leg.rates.last().copied().flatten(),
+        };
         flight.log.stats.add(leg.stats);
         flight.log.location_stats.add(location);
         self.check_storage(phase, from, &leg)?;
@@ -147,8 +181,10 @@ impl Runner<'_> {
         };
         self.locate_extrema(k, &leg, located, &dynamics)?;
         self.dense_output(k, &leg, located, &dynamics)?;
-        let end_sample = self.record_leg(k, &leg, &stop, t_stop, &dynamics, flight);
+        let end_sample = self.record_leg(k, &leg, &stop, leg_stop, &dynamics, flight);
         match (stop, end_sample) {
+            // An aimed end reached before the join: the next leg is aimed again.
+            (LegStop::Reached, Some(_)) if aim.is_some() => Ok(None),
             (LegStop::Reached, Some(sample)) => {
                 self.timed_end(k, timed, &dynamics, (sample, &flight.y))
             }
@@ -255,6 +291,7 @@ impl Runner<'_> {
             flight.pitching = None;
         }
         flight.mode = self.switch_mode(k, switch, (t, &y), &mut flight.log)?;
+        flight.rate = None;
         let sample = Sample::observe(t, k, &y, &self.dynamics(flight.mode, t));
         self.push_phase_event(k, switch.event, sample);
         Ok(())
