@@ -47,6 +47,10 @@ fn leg_points(leg: &Leg, end: Option<(f64, StateVector)>) -> Vec<StepPoint> {
 }
 
 /// Why a leg stopped.
+#[expect(
+    clippy::large_enum_variant,
+    reason = "one short-lived value per leg, matched at once: boxing it would allocate per leg"
+)]
 enum LegStop {
     /// At the leg's planned end time.
     Reached,
