@@ -182,6 +182,12 @@ impl<'a> Dynamics<'a> {
     }
 
     /// Thrust, aerodynamic forces and gravity at time `t`, state `s`.
+    ///
+    /// Always inlined: whether LLVM inlined it into the solver's loop (through
+    /// [`Self::vector_derivative_and_forces`]) moved with unrelated changes to the leg's
+    /// watcher, by 1-3 % of a trajectory's instructions either way (docs/performance.md,
+    /// "Legs aimed at the far node of their cell").
+    #[inline(always)]
     pub fn forces(&self, t: f64, s: &State) -> Forces {
         let env = &self.environment;
         let (flight, ambient) = self.flight(t, s);

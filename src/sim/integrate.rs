@@ -38,6 +38,12 @@ pub trait EventFunction {
     fn settle_within_s(&self) -> Option<f64> {
         None
     }
+    /// Whether a step's end inside [`Self::settle_within_s`] past the crossing is taken as it
+    /// is, on the continuous extension too (an end of the leg's piece of the Mach or incidence
+    /// range, which a leg may be aimed at: `sim::run::aim`).
+    fn settles_at_step_end(&self) -> bool {
+        false
+    }
 }
 
 /// Solver work counters.
@@ -237,22 +243,19 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
 
 impl Watcher<'_, '_> {
     /// The departing values ([`departing_value`]) of the functions on their root at the leg's
-    /// start, from the derivative there (`start`, the solver's first stage; an evaluation if it
-    /// is missing).
+    /// start, from the derivative there: the solver's first stage (`start`), which both
+    /// methods evaluate before they accept a step, so it is always there by now.
     #[cold]
+    #[inline(never)]
     fn take_departures(&mut self, start: Option<StateVector>) {
+        self.departures_pending = false;
+        let Some(f0) = start else { return };
         let (t0, y0) = self.previous;
-        let f0 = start.unwrap_or_else(|| {
-            let mut f = StateVector::zeros();
-            self.dynamics.vector_derivative(t0, &y0, &mut f);
-            f
-        });
         for (event, last) in self.events.iter().zip(self.last.iter_mut()) {
             if departs_from_root(*last) {
                 *last = departed(*event, (t0, &y0), *last, &f0);
             }
         }
-        self.departures_pending = false;
     }
 
     /// Keep the evaluation f(t, y) = `dy`, and its forces with the time the right-hand

@@ -185,6 +185,9 @@ impl EventFunction for Watch<'_> {
             _ => None,
         }
     }
+    fn settles_at_step_end(&self) -> bool {
+        self.aim_window_s().is_some()
+    }
 }
 
 impl Watch<'_> {

@@ -70,11 +70,15 @@ pub(super) fn aimed_end(
             return None;
         }
         let rate = rate_along(w, (start.t, &start.y, &start.f));
+        // The curvature's term moves the linear foresight by a few windows at most (below).
+        let linear = -g / rate;
+        if !(linear > 0.0 && linear <= horizon + CURVATURE_WINDOWS * window) {
+            return None;
+        }
         let rate_before = rate_along(w, (before.t, &before.y, &before.f));
         let curvature = (rate - rate_before) / (start.t - before.t);
         let tau = first_root(g, rate, curvature).filter(|&tau| tau <= horizon)?;
         // The curvature's share of the foresight bounds the error of the terms left out.
-        let linear = -g / rate;
         ((tau - linear).abs() <= CURVATURE_WINDOWS * window)
             .then_some(start.t + tau + AIM_PAST * window)
     };

@@ -43,8 +43,10 @@ struct PhaseFlight {
     rate: Option<StateVector>,
     /// The last leg's start, with its derivative, if known ([`aimed_end`]).
     last_start: Option<RatedPoint>,
-    /// Whether the last leg was aimed and ended before its join: the next one is not aimed.
-    aim_missed: bool,
+    /// Whether the last leg ended at an end of its piece of the Mach or incidence range:
+    /// only such a leg's successor is aimed ([`aimed_end`]; an aimed leg that ended before
+    /// its join is not, nor one that follows another kind of stop).
+    at_join: bool,
     log: PhaseLog,
 }
 
@@ -100,7 +102,7 @@ impl Runner<'_> {
             next_pieces: None,
             rate: None,
             last_start: None,
-            aim_missed: false,
+            at_join: false,
             log: PhaseLog::default(),
         })
     }
@@ -151,7 +153,7 @@ impl Runner<'_> {
             f,
         });
         let aim = start
-            .filter(|_| !flight.aim_missed)
+            .filter(|_| flight.at_join)
             .and_then(|s| aimed_end(&watch, &s, flight.last_start.as_ref(), flight.step_hint))
             .filter(|&aim| aim < t_stop);
         flight.last_start = start;
@@ -167,7 +169,12 @@ impl Runner<'_> {
             leg.step_hint()
         };
         flight.step_hint = hint.or(flight.step_hint);
-        flight.aim_missed = aim.is_some() && matches!(stop, LegStop::Reached);
+        flight.at_join = match &stop {
+            LegStop::Located(found, Role::Breakpoint) => {
+                watch[found.index].aim_window_s().is_some()
+            }
+            _ => false,
+        };
         flight.rate = match &stop {
             LegStop::Located(found, _) => found.rate,
             _ => leg.rates.last().copied().flatten(),
