@@ -205,7 +205,7 @@ fn newton_step(
 }
 
 /// dg/dt at (`t`, `y`) along the derivative `f` there: the central difference
-/// (g(t + e, y + e f) - g(t - e, y - e f)) / 2e, e = [`DIFFERENCE_STEP_S`].
+/// (g(t + e, y + e f) - g(t - e, y - e f)) / 2e, e = 1e-4 s (`DIFFERENCE_STEP_S`).
 pub fn rate_along(event: &dyn EventFunction, (t, y, f): (f64, &StateVector, &StateVector)) -> f64 {
     let e = DIFFERENCE_STEP_S;
     (event.value(t + e, &(y + f * e)) - event.value(t - e, &(y - f * e))) / (2.0 * e)
