@@ -467,9 +467,10 @@ fn excursions<'e>(
 
 /// Shrink the bracket [`a`, `b`] of one event's crossing with trial states (the `stepper`'s:
 /// on the continuous extension or exact), starting from the trial `first`; returns the
-/// bracket's after-crossing end, its state and, when a trial read it, the derivative there. On exact trial steps an event that settles
-/// for less ([`EventFunction::settle_within_s`]) stops at the first exact state past its
-/// crossing whose Newton step puts the root no more than that before it.
+/// bracket's after-crossing end, its state and, when a trial read it, the derivative there.
+/// On exact trial steps an event that settles for less ([`EventFunction::settle_within_s`])
+/// stops at the first exact state past its crossing whose Newton step puts the root no more
+/// than that before it.
 fn bracket(
     stepper: &mut Stepper<'_>,
     event: &dyn EventFunction,
