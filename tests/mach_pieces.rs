@@ -1,7 +1,7 @@
 //! Legs flown in one piece of the build-up's Mach range (`aero::MachPiece`): inside its
 //! piece a leg's coefficients are the model's, the steps at the joins are not rejected,
-//! results converge with the tolerance, and a guidance switch that the joins make jump is
-//! still taken.
+//! results converge with the tolerance, a guidance switch that the joins make jump is
+//! still taken, and on a fine table the legs are aimed at their cells' far nodes.
 
 #[allow(dead_code)] // each test binary uses some of the shared helpers
 mod common;
@@ -106,9 +106,9 @@ fn the_glide_goes_to_alpha_max_at_the_bridge_end() {
     }
 }
 
-/// Configuration D's masses and Case III's thrust with a drag table on nodes 0.5 in Mach
-/// apart (the build-up's C_D, rounded): flown vertically to apogee at tolerance `tol`.
-fn table_drag_vertical(tol: f64) -> wingrange::sim::Trajectory {
+/// Configuration D's masses and Case III's thrust with the drag table `mach` -> `values`
+/// (lists as YAML writes them), flown vertically to apogee at tolerance `tol`.
+fn vertical_on_drag_table((mach, values): (&str, &str), tol: f64) -> wingrange::sim::Trajectory {
     let yaml = format!(
         "name: table-drag
 vehicle:
@@ -118,9 +118,8 @@ vehicle:
   aerodynamics:
     reference_area: 0.580644 m^2
     drag:
-      mach: [0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 6, 8, 10]
-      values: [0.211, 0.236, 0.593, 0.530, 0.415, 0.350, 0.307, 0.280, 0.257, 0.239,
-               0.225, 0.203, 0.179, 0.166]
+      mach: [{mach}]
+      values: [{values}]
 propulsion: ../scenarios/propulsion/case-iii.yaml
 atmosphere: us1976
 earth: {{ shape: flat, gravity: constant }}
@@ -131,6 +130,29 @@ phases:
 "
     );
     fly(&common::scenario(&yaml))
+}
+
+/// The Mach nodes of [`table_drag_vertical`]'s table, and its C_D there (the build-up's,
+/// rounded).
+const COARSE_MACH: [f64; 14] = [
+    0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 8.0, 10.0,
+];
+const COARSE_CD: [f64; 14] = [
+    0.211, 0.236, 0.593, 0.530, 0.415, 0.350, 0.307, 0.280, 0.257, 0.239, 0.225, 0.203, 0.179,
+    0.166,
+];
+
+/// A list as YAML writes it.
+fn listed(values: impl Iterator<Item = String>) -> String {
+    values.collect::<Vec<_>>().join(", ")
+}
+
+/// [`vertical_on_drag_table`] on [`COARSE_MACH`] and [`COARSE_CD`], nodes 0.5 to 2 in Mach
+/// apart.
+fn table_drag_vertical(tol: f64) -> wingrange::sim::Trajectory {
+    let mach = listed(COARSE_MACH.iter().map(|m| m.to_string()));
+    let values = listed(COARSE_CD.iter().map(|c| c.to_string()));
+    vertical_on_drag_table((&mach, &values), tol)
 }
 
 /// A flight on a declared table flies one cell of it at a time (its nodes are joins): the
@@ -178,4 +200,45 @@ fn a_climb_on_two_dimensional_tables_flies_one_cell_at_a_time() {
         .map(|p| p.stats.rhs_evaluations + p.event_location_stats.rhs_evaluations)
         .sum();
     assert!(rhs <= 400, "{rhs} RHS evaluations");
+}
+
+/// [`table_drag_vertical`]'s table resampled every 0.02 in Mach (501 nodes, the peer's
+/// spacing), flown to apogee at tolerance `tol`.
+fn fine_table_drag_vertical(tol: f64) -> wingrange::sim::Trajectory {
+    let nodes: Vec<f64> = (0..=500).map(|k| k as f64 * 0.02).collect();
+    let cd = |m: f64| {
+        let i = COARSE_MACH
+            .partition_point(|&c| c <= m)
+            .clamp(1, COARSE_MACH.len() - 1);
+        let w = (m - COARSE_MACH[i - 1]) / (COARSE_MACH[i] - COARSE_MACH[i - 1]);
+        COARSE_CD[i - 1] + w * (COARSE_CD[i] - COARSE_CD[i - 1])
+    };
+    let mach = listed(nodes.iter().map(|m| format!("{m:.2}")));
+    let values = listed(nodes.iter().map(|&m| format!("{:.6}", cd(m))));
+    vertical_on_drag_table((&mach, &values), tol)
+}
+
+/// On a fine table the cells are shorter than a step, and a leg is aimed at its cell's far
+/// node (`sim::run::aim`): it lands just past it and is taken as it ends, with no search
+/// and no evaluation of the continuous extension. So the location spends at most 600
+/// evaluations at 1e-10 (357 measured, of 5,868; 1,140 of 6,638 with the aims switched
+/// off, 3 for each node crossed), and the apogee lies within 1e-5 m of its value at 1e-13
+/// (1.1e-7 m measured).
+#[test]
+fn legs_on_a_fine_table_are_aimed_at_their_nodes() {
+    let nominal = fine_table_drag_vertical(1e-10);
+    let location: u64 = (nominal.phases.iter())
+        .map(|p| p.event_location_stats.rhs_evaluations)
+        .sum();
+    let total: u64 = (nominal.phases.iter())
+        .map(|p| p.stats.rhs_evaluations + p.event_location_stats.rhs_evaluations)
+        .sum();
+    let apogee = |t: &wingrange::sim::Trajectory| common::event(t, "apogee").state.altitude_m;
+    let reference = apogee(&fine_table_drag_vertical(1e-13));
+    assert!(
+        location <= 600,
+        "{location} evaluations to locate, of {total}"
+    );
+    let h = apogee(&nominal);
+    assert!((h - reference).abs() < 1e-5, "{h} vs {reference}");
 }
