@@ -38,11 +38,11 @@ pub trait EventFunction {
     fn settle_within_s(&self) -> Option<f64> {
         None
     }
-    /// Whether a step's end inside [`Self::settle_within_s`] past the crossing is taken as it
-    /// is, on the continuous extension too (an end of the leg's piece of the Mach or incidence
-    /// range, which a leg may be aimed at: `sim::run::aim`).
-    fn settles_at_step_end(&self) -> bool {
-        false
+    /// `Some(d)` when a step's end at most `d` seconds past the crossing is taken as it is,
+    /// on the continuous extension too, and a leg may be aimed at the crossing
+    /// (`sim::run::aim`): an end of the leg's piece of the Mach or incidence range.
+    fn aim_window_s(&self) -> Option<f64> {
+        None
     }
 }
 

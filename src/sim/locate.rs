@@ -335,8 +335,7 @@ pub fn locate_first(
 }
 
 /// The one function that changed sign over the step when the step's end is a state it
-/// settles for ([`EventFunction::settles_at_step_end`], within
-/// [`EventFunction::settle_within_s`]): past its crossing, with the root at
+/// settles for ([`EventFunction::aim_window_s`]): past its crossing, with the root at
 /// most that long before it (a Newton step from the exact end), and no other function
 /// crossing or making an excursion inside the step. A leg aimed at the end of its piece
 /// (`sim::run::aim`) ends so, and the search, the continuous extension's three evaluations
@@ -350,10 +349,7 @@ fn settled_at_end(
         return None;
     };
     let event = events[index];
-    if !event.settles_at_step_end() {
-        return None;
-    }
-    let within = event.settle_within_s()?;
+    let within = event.aim_window_s()?;
     let b = &hermite.b;
     let step = newton_step(event, (b.t, &b.y, &hermite.fb), event.value(b.t, &b.y))?;
     if !(-within..=0.0).contains(&step) || excursions(events, changing, hermite).next().is_some() {

@@ -185,8 +185,9 @@ impl EventFunction for Watch<'_> {
             _ => None,
         }
     }
-    fn settles_at_step_end(&self) -> bool {
-        self.aim_window_s().is_some()
+    /// [`MACH_JOIN_SETTLE_S`] for an end of the leg's piece of the Mach or incidence range.
+    fn aim_window_s(&self) -> Option<f64> {
+        (self.role == Role::Breakpoint && self.is_piece_join()).then_some(MACH_JOIN_SETTLE_S)
     }
 }
 
@@ -202,13 +203,6 @@ impl Watch<'_> {
             } | Probe::Incidence { .. }
         );
         self.continued && join
-    }
-
-    /// The window past its crossing within which a state will do, for an end of the leg's
-    /// piece of the Mach or incidence range ([`MACH_JOIN_SETTLE_S`]): a leg may be aimed at
-    /// it (`sim::run::aim`). `None` for every other watch.
-    pub fn aim_window_s(&self) -> Option<f64> {
-        (self.role == Role::Breakpoint && self.is_piece_join()).then_some(MACH_JOIN_SETTLE_S)
     }
 }
 

@@ -19,19 +19,10 @@
 //! (early: the leg ends before the join and the next is aimed again).
 
 use crate::scenario::Direction;
-use crate::sim::dynamics::StateVector;
 use crate::sim::events::{crosses, departs_from_root};
-use crate::sim::integrate::EventFunction;
+use crate::sim::integrate::{EventFunction, StepPoint};
 use crate::sim::locate::rate_along;
 use crate::sim::watch::Watch;
-
-/// A point of the flight with the derivative there.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct RatedPoint {
-    pub t: f64,
-    pub y: StateVector,
-    pub f: StateVector,
-}
 
 /// Where in the window past the foreseen crossing the leg's end is aimed, as a fraction of
 /// the window: an early foresight (the crossing comes later) costs a leg, a late one only the
@@ -48,7 +39,8 @@ const AIM_HORIZON_STEPS: f64 = 1.0;
 /// 7e-5 to 1.3e-2 s, median 3e-4 s; the missed ones' median 4e-3 s late and 1.4e-2 s early.)
 const CURVATURE_WINDOWS: f64 = 10.0;
 
-/// The time the leg that starts at `start` is aimed to end at, if one of its `watch`es is an
+/// The time the leg that starts at `start` is aimed to end at (no aim when the derivative
+/// there is not known), if one of its `watch`es is an
 /// end of its piece whose crossing is foreseen within [`AIM_HORIZON_STEPS`] of `step_hint`;
 /// `before` is the previous leg's start, for the change of the rate (no aim without it, nor
 /// when the previous leg was longer than that horizon: aiming pays where the joins come
@@ -56,26 +48,28 @@ const CURVATURE_WINDOWS: f64 = 10.0;
 /// are foreseen too roughly to land in the window).
 pub(super) fn aimed_end(
     watch: &[Watch<'_>],
-    start: &RatedPoint,
-    before: Option<&RatedPoint>,
+    start: &StepPoint,
+    before: Option<&StepPoint>,
     step_hint: Option<f64>,
 ) -> Option<f64> {
     let horizon = AIM_HORIZON_STEPS * step_hint?;
+    let f = start.f?;
     // Only where the joins come about every step: the last leg was no longer than a step.
     let before = before.filter(|p| p.t < start.t && start.t - p.t <= horizon)?;
+    let f_before = before.f?;
     let aim = |w: &Watch<'_>| {
         let window = w.aim_window_s()?;
         let g = w.value(start.t, &start.y);
         if departs_from_root(g) || !foreseeable(g, w.direction()) {
             return None;
         }
-        let rate = rate_along(w, (start.t, &start.y, &start.f));
+        let rate = rate_along(w, (start.t, &start.y, &f));
         // The curvature's term moves the linear foresight by a few windows at most (below).
         let linear = -g / rate;
         if !(linear > 0.0 && linear <= horizon + CURVATURE_WINDOWS * window) {
             return None;
         }
-        let rate_before = rate_along(w, (before.t, &before.y, &before.f));
+        let rate_before = rate_along(w, (before.t, &before.y, &f_before));
         let curvature = (rate - rate_before) / (start.t - before.t);
         let tau = first_root(g, rate, curvature).filter(|&tau| tau <= horizon)?;
         // The curvature's share of the foresight bounds the error of the terms left out.

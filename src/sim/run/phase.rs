@@ -6,7 +6,7 @@
 //! at the returned time and state; the phase's [`PhaseRecord`] carries the work of its legs
 //! and of its event location.
 
-use super::aim::{RatedPoint, aimed_end};
+use super::aim::aimed_end;
 use super::leg_pieces::LegPieces;
 use super::{
     LegStop, PITCH_OVER_DONE_RAD, PhaseLog, PitchingOver, Runner, SimError, enter, next_timed_stop,
@@ -15,7 +15,7 @@ use crate::guidance::{self, Mode, Switch, ToMode, pitch_over};
 use crate::scenario::{MAX_STORED_STEPS, Phase};
 use crate::sim::dynamics::{Dynamics, PhaseSchedule, State, StateVector};
 use crate::sim::events::crosses;
-use crate::sim::integrate::Leg;
+use crate::sim::integrate::{EventFunction, Leg, StepPoint};
 use crate::sim::record::{PhaseEnd, PhaseRecord, Sample};
 use crate::sim::watch::{LegMemo, Role, watch_list};
 
@@ -42,7 +42,7 @@ struct PhaseFlight {
     /// The derivative at (`t`, `y`), when the last leg's end or location read it.
     rate: Option<StateVector>,
     /// The last leg's start, with its derivative, if known ([`aimed_end`]).
-    last_start: Option<RatedPoint>,
+    last_start: Option<StepPoint>,
     /// Whether the last leg ended at an end of its piece of the Mach or incidence range:
     /// only such a leg's successor is aimed ([`aimed_end`]; an aimed leg that ended before
     /// its join is not, nor one that follows another kind of stop).
@@ -147,16 +147,16 @@ impl Runner<'_> {
         let memo = LegMemo::default();
         let watch = watch_list(phase, &switches, &dynamics, &memo);
         let from = (flight.t, flight.y);
-        let start = (flight.rate).map(|f| RatedPoint {
+        let start = StepPoint {
             t: flight.t,
             y: flight.y,
-            f,
-        });
-        let aim = start
+            f: flight.rate,
+        };
+        let aim = Some(&start)
             .filter(|_| flight.at_join)
-            .and_then(|s| aimed_end(&watch, &s, flight.last_start.as_ref(), flight.step_hint))
+            .and_then(|s| aimed_end(&watch, s, flight.last_start.as_ref(), flight.step_hint))
             .filter(|&aim| aim < t_stop);
-        flight.last_start = start;
+        flight.last_start = Some(start);
         let leg_stop = aim.unwrap_or(t_stop);
         let (leg, stop, location) =
             self.fly_leg(phase, &dynamics, from, (leg_stop, flight.step_hint), &watch)?;
