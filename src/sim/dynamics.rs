@@ -138,7 +138,7 @@ impl<'a> Dynamics<'a> {
     }
 
     /// The flight condition guidance reads at time `t`, state `s`, with the ambient air.
-    #[inline]
+    #[inline(always)]
     pub fn flight(&self, t: f64, s: &State) -> (Flight<'a>, Ambient) {
         let env = &self.environment;
         let ambient = self.air.ambient(s.altitude_m);

@@ -10,7 +10,7 @@ pub const ON_ROOT: f64 = 1e-12;
 /// How far along the derivative a start on a root is read, s.
 pub const DEPARTURE_S: f64 = 1e-6;
 
-/// `g(t, y)` as a step starts, or, when the start lies on the root (|g| <= [`ON_ROOT`]),
+/// `g`, the value g(t, y) as a step starts, or, when the start lies on the root (|g| <= [`ON_ROOT`]),
 /// `g(t + e, y + e f)` with `f` the derivative there and e = 1 us: the side of zero the flight
 /// departs towards. A leg that begins on the root of a function it watches (a mode entered
 /// at its own switching value: the constant-theta climb starts lift-limited at exactly the
@@ -21,9 +21,9 @@ pub const DEPARTURE_S: f64 = 1e-6;
 pub fn departing_value(
     event: &dyn EventFunction,
     (t, y): (f64, &StateVector),
+    g: f64,
     derivative: &mut dyn FnMut() -> StateVector,
 ) -> f64 {
-    let g = event.value(t, y);
     if !departs_from_root(g) {
         return g;
     }

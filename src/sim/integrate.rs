@@ -7,6 +7,7 @@
 use super::continuous_extension::{StageLog, Stages};
 use super::dynamics::{Dynamics, Forces, StateVector};
 use super::events::{StepEnd, crosses, departed, departs_from_root};
+use super::locate::StepValues;
 use crate::scenario::Direction;
 use crate::scenario::{Method, SolverSettings};
 use nalgebra::SVector;
@@ -94,6 +95,12 @@ pub struct Leg {
     /// stage ([`super::continuous_extension`]), when a watched function fired on it or the
     /// leg was asked to keep them ([`LegOptions::keep_last_stages`]).
     pub last_stages: Option<Stages>,
+    /// The watched functions' values as the watcher compared them at the start and the end
+    /// of the leg's last accepted step (both at the leg's start before a step was
+    /// accepted), in the order of the leg's events, the start's first: what the location of
+    /// a crossing on that step reads instead of evaluating them again
+    /// ([`super::locate::StepValues`]). One buffer for both ends: a leg allocates it once.
+    pub values: Vec<f64>,
 }
 
 /// How a leg starts and what it keeps.
@@ -126,6 +133,13 @@ pub struct StepPoint {
 }
 
 impl Leg {
+    /// The watched values at the two ends of the leg's last accepted step
+    /// ([`Self::values`]).
+    pub fn last_step_values(&self) -> StepValues<'_> {
+        let (start, end) = self.values.split_at(self.values.len() / 2);
+        StepValues { start, end }
+    }
+
     /// The leg's last accepted step, (start, end), if it took one.
     pub fn last_step(&self) -> Option<(StepPoint, StepPoint)> {
         let n = self.states.len();
@@ -176,8 +190,10 @@ pub struct LegFailure {
 struct Watcher<'a, 'b> {
     dynamics: &'a Dynamics<'a>,
     events: &'a [&'a dyn EventFunction],
-    last: Vec<f64>,
-    /// Whether `last` holds a value on its root at the leg's start whose departing value
+    /// The watched values at the last accepted step's start and end ([`Leg::values`]), the
+    /// leg's start's before a step is accepted.
+    values: &'b mut Vec<f64>,
+    /// Whether the end's values hold a value on its root at the leg's start whose departing value
     /// waits for the derivative there ([`start_values`]).
     departures_pending: bool,
     /// The last accepted point (the leg's start at first).
@@ -224,7 +240,9 @@ impl System<f64, StateVector> for Watcher<'_, '_> {
         let (ta, ya) = self.previous;
         let start = before.map(|fa| (ta, ya, fa));
         let mut fired = false;
-        for (event, last) in self.events.iter().zip(self.last.iter_mut()) {
+        let (before, last) = self.values.split_at_mut(self.events.len());
+        before.copy_from_slice(last);
+        for (event, last) in self.events.iter().zip(last.iter_mut()) {
             let now = event.value(t, y);
             fired |= crosses(*last, now, event.direction());
             if let Some((ta, ya, fa)) = start.filter(|_| event.watches_excursions()) {
@@ -251,7 +269,8 @@ impl Watcher<'_, '_> {
         self.departures_pending = false;
         let Some(f0) = start else { return };
         let (t0, y0) = self.previous;
-        for (event, last) in self.events.iter().zip(self.last.iter_mut()) {
+        let start = &mut self.values[self.events.len()..];
+        for (event, last) in self.events.iter().zip(start.iter_mut()) {
             if departs_from_root(*last) {
                 *last = departed(*event, (t0, &y0), *last, &f0);
             }
@@ -347,13 +366,16 @@ const NEVER_TEST_STIFFNESS: u32 = u32::MAX;
 /// breakpoint a few steps on.
 const TYPICAL_LEG_POINTS: usize = 8;
 
-/// The watched values at a leg's start, and whether one lies on its root
-/// ([`departs_from_root`]): its departing value ([`departing_value`]) needs the derivative at
+/// The watched values at a leg's start, twice (as the start and the end of the steps so
+/// far, [`Leg::values`]), and whether one lies on its root ([`departs_from_root`]): its
+/// departing value ([`departing_value`]) needs the derivative at
 /// the start, which the watcher reads from the solver's first stage ([`Watcher::first`],
 /// computed anyway) as the first step is accepted, not from an evaluation of its own (a leg
 /// that starts at the breakpoint that ended the last one starts on that breakpoint's root).
 fn start_values((t0, y0): (f64, &StateVector), events: &[&dyn EventFunction]) -> (Vec<f64>, bool) {
-    let values: Vec<f64> = events.iter().map(|e| e.value(t0, y0)).collect();
+    let mut values = Vec::with_capacity(2 * events.len());
+    values.extend(events.iter().map(|e| e.value(t0, y0)));
+    values.extend_from_within(..);
     let on_root = values.iter().any(|&g| departs_from_root(g));
     (values, on_root)
 }
@@ -368,7 +390,7 @@ pub fn integrate_leg(
     events: &[&dyn EventFunction],
     options: LegOptions,
 ) -> Result<Leg, LegFailure> {
-    let (start, on_root) = start_values((t0, &y0), events);
+    let (mut values, on_root) = start_values((t0, &y0), events);
     let mut rates = Vec::with_capacity(TYPICAL_LEG_POINTS);
     rates.push(None);
     let mut forces = Vec::with_capacity(TYPICAL_LEG_POINTS);
@@ -378,7 +400,7 @@ pub fn integrate_leg(
     let watcher = Watcher {
         dynamics,
         events,
-        last: start,
+        values: &mut values,
         departures_pending: on_root,
         previous: (t0, y0),
         rates: &mut rates,
@@ -399,6 +421,7 @@ pub fn integrate_leg(
             rates,
             forces,
             last_stages: None,
+            values,
         });
     }
     let (outcome, times, states) = solve(settings, watcher, (t0, y0), t1, options.first_step);
@@ -422,6 +445,7 @@ pub fn integrate_leg(
         rates,
         forces,
         last_stages,
+        values,
     })
 }
 

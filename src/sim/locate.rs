@@ -35,11 +35,12 @@
 
 use super::continuous_extension::{DenseStep, Stages};
 use super::dynamics::{Dynamics, StateVector};
-use super::events::{crosses, departing_value};
+use super::events::{crosses, departing_value, departs_from_root};
 use super::integrate::{
     EventFunction, LegFailure, LegOptions, SolverStats, StepPoint, integrate_leg,
 };
 use crate::scenario::{Location, Method, SolverSettings};
+use std::borrow::Cow;
 
 /// Width of the final bracket around an event time, s.
 pub const EVENT_TIME_TOLERANCE_S: f64 = 1e-10;
@@ -62,6 +63,16 @@ pub struct Located {
     pub state: StateVector,
     pub rate: Option<StateVector>,
     pub stats: SolverStats,
+}
+
+/// The event functions' values at an accepted step's two ends, as the caller computed them
+/// already (the leg's watcher, at every accepted point): the search reads them instead of
+/// evaluating each function there again. `start` holds the values as the watcher compared
+/// them, a start on a root read ahead already or not ([`departing_value`] reads it so).
+#[derive(Debug, Clone, Copy)]
+pub struct StepValues<'a> {
+    pub start: &'a [f64],
+    pub end: &'a [f64],
 }
 
 /// What the search needs to find the state at a trial time inside the step: the step's
@@ -271,6 +282,7 @@ pub fn locate_first(
     (a, b): (StepPoint, StepPoint),
     trials: Trials<'_>,
     events: &[&dyn EventFunction],
+    known: Option<StepValues<'_>>,
 ) -> Result<Option<Located>, LegFailure> {
     let mut stepper = Stepper {
         settings,
@@ -282,17 +294,23 @@ pub fn locate_first(
     let mut fa = a.f;
     let mut derivative =
         || *fa.get_or_insert_with(|| with_derivative(a, dynamics, &mut stepper.stats).1);
-    let at_start: Vec<f64> = (events.iter())
-        .map(|e| departing_value(*e, (a.t, &a.y), &mut derivative))
-        .collect();
+    let at_start = match known {
+        Some(k) if !k.start.iter().any(|&g| departs_from_root(g)) => Cow::Borrowed(k.start),
+        _ => Cow::Owned(
+            (0..events.len())
+                .map(|i| {
+                    let g = known.map_or_else(|| events[i].value(a.t, &a.y), |k| k.start[i]);
+                    departing_value(events[i], (a.t, &a.y), g, &mut derivative)
+                })
+                .collect(),
+        ),
+    };
+    let at_end = known.map_or_else(
+        || Cow::Owned(events.iter().map(|e| e.value(b.t, &b.y)).collect()),
+        |k| Cow::Borrowed(k.end),
+    );
     let changing: Vec<usize> = (0..events.len())
-        .filter(|&i| {
-            crosses(
-                at_start[i],
-                events[i].value(b.t, &b.y),
-                events[i].direction(),
-            )
-        })
+        .filter(|&i| crosses(at_start[i], at_end[i], events[i].direction()))
         .collect();
     let watches_excursions = events.iter().any(|e| e.watches_excursions());
     if changing.is_empty() && !watches_excursions {
@@ -306,7 +324,7 @@ pub fn locate_first(
         b: pb,
         fb,
     };
-    if let Some(index) = settled_at_end(events, &changing, &hermite) {
+    if let Some(index) = settled_at_end(events, (&changing, &at_end), &hermite) {
         return Ok(Some(Located {
             index,
             time_s: pb.t,
@@ -327,7 +345,7 @@ pub fn locate_first(
         Trials::Extension(dense) => Some(*dense),
     };
     let order = search_order(events, &changing, &hermite);
-    let best = search_in_order(&mut stepper, events, &at_start, &order, b)?;
+    let best = search_in_order(&mut stepper, events, (&at_start, &at_end), &order, b)?;
     Ok(best.map(|mut found| {
         found.stats = stepper.stats;
         found
@@ -342,7 +360,7 @@ pub fn locate_first(
 /// included, is not needed.
 fn settled_at_end(
     events: &[&dyn EventFunction],
-    changing: &[usize],
+    (changing, at_end): (&[usize], &[f64]),
     hermite: &Hermite,
 ) -> Option<usize> {
     let &[index] = changing else {
@@ -351,7 +369,7 @@ fn settled_at_end(
     let event = events[index];
     let within = event.aim_window_s()?;
     let b = &hermite.b;
-    let step = newton_step(event, (b.t, &b.y, &hermite.fb), event.value(b.t, &b.y))?;
+    let step = newton_step(event, (b.t, &b.y, &hermite.fb), at_end[index])?;
     if !(-within..=0.0).contains(&step) || excursions(events, changing, hermite).next().is_some() {
         return None;
     }
@@ -395,7 +413,7 @@ fn search_order(
 fn search_in_order(
     stepper: &mut Stepper<'_>,
     events: &[&dyn EventFunction],
-    at_start: &[f64],
+    (at_start, at_end): (&[f64], &[f64]),
     order: &[Search],
     b: StepPoint,
 ) -> Result<Option<Located>, LegFailure> {
@@ -408,7 +426,7 @@ fn search_in_order(
     {
         let event = events[index];
         let ga = at_start[index];
-        let (mut end, mut g_end, mut y_end) = (b.t, event.value(b.t, &b.y), b.y);
+        let (mut end, mut g_end, mut y_end) = (b.t, at_end[index], b.y);
         if search_end < b.t {
             // An excursion: the exact state at its peak must confirm the crossing.
             let (y_peak, _) = stepper.state_at(search_end)?;

@@ -368,7 +368,9 @@ impl<'a> Runner<'a> {
                     return Ok((leg, LegStop::Unconfirmed, SolverStats::default()));
                 };
                 let trials = Trials::Stages(leg.last_stages.as_ref());
-                let found = locate_first(settings, dynamics, (step_a, step_b), trials, &functions)
+                let known = Some(leg.last_step_values());
+                let step = (step_a, step_b);
+                let found = locate_first(settings, dynamics, step, trials, &functions, known)
                     .map_err(|f| self.leg_failure(&phase.name, f, &last))?;
                 match found {
                     Some(found) => {

@@ -132,7 +132,7 @@ impl Runner<'_> {
                 let trials = extension
                     .as_ref()
                     .map_or(Trials::Stages(None), Trials::Extension);
-                let found = locate_first(&self.sc.solver, dynamics, step, trials, &[&slope])
+                let found = locate_first(&self.sc.solver, dynamics, step, trials, &[&slope], None)
                     .map_err(|f| self.leg_failure(phase, f, &points[i].y))?;
                 if let Some(found) = found {
                     let sample = Sample::observe(found.time_s, k, &found.state, dynamics);
