@@ -5,6 +5,7 @@
 pub mod chart;
 pub mod declared;
 pub mod font;
+mod glyph_cache;
 mod layout;
 mod plot;
 pub mod render;

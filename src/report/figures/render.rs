@@ -3,6 +3,7 @@
 
 use super::chart::{COLOURS, Chart, HEIGHT, Line, MarkKind, Side, WIDTH};
 use super::font::{self, FAMILY};
+use super::glyph_cache::CachedText;
 use super::layout::{self, Bands};
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -36,7 +37,8 @@ fn err<E: std::fmt::Display>(e: E) -> String {
 pub fn png(chart: &Chart) -> Result<Vec<u8>, String> {
     let mut pixels = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
     {
-        let root = BitMapBackend::with_buffer(&mut pixels, (WIDTH, HEIGHT)).into_drawing_area();
+        let bitmap = BitMapBackend::with_buffer(&mut pixels, (WIDTH, HEIGHT));
+        let root = CachedText(bitmap).into_drawing_area();
         draw(&root, chart)?;
         root.present().map_err(err)?;
     }
@@ -48,18 +50,49 @@ pub fn png(chart: &Chart) -> Result<Vec<u8>, String> {
 /// adaptive row filters) spent about 80 % of a scenario report's time deflating (8.5 ms a
 /// plot); level 1 with the `Up` filter (each row minus the row above: a plot's rows are
 /// mostly alike) is 3.5-5x faster for files about 40 % larger (docs/performance.md, "End to
-/// end: `wingrange run` with and without plots"). Same pixels, same settings, same bytes.
+/// end: `wingrange run` with and without plots"). The rows are filtered here and deflated
+/// in one call ([`filtered_up`], `miniz_oxide`, the deflate the png crate itself uses): the
+/// png crate hands flate2 each row as two writes, and flate2 1.1.11's miniz backend zeroes
+/// its whole 32 kB output buffer on every write, which cost more than the deflate itself
+/// (docs/performance.md, "PNG rows deflated in one call"). The png crate writes the header,
+/// the one `IDAT` chunk and the end. Same pixels, same settings, same bytes.
 fn encode_png(pixels: &[u8]) -> Result<Vec<u8>, String> {
-    let mut out = Vec::new();
+    let zlib = miniz_oxide::deflate::compress_to_vec_zlib(&filtered_up(pixels), PNG_ZLIB_LEVEL);
+    let mut out = Vec::with_capacity(zlib.len() + PNG_FRAME_BYTES);
     let mut encoder = png::Encoder::new(&mut out, WIDTH, HEIGHT);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
-    encoder.set_deflate_compression(png::DeflateCompression::Level(1));
-    encoder.set_filter(png::Filter::Up);
     let mut writer = encoder.write_header().map_err(err)?;
-    writer.write_image_data(pixels).map_err(err)?;
+    writer.write_chunk(png::chunk::IDAT, &zlib).map_err(err)?;
     writer.finish().map_err(err)?;
     Ok(out)
+}
+
+/// The zlib level of the plots' PNG data (1: fastest of zlib's levels).
+const PNG_ZLIB_LEVEL: u8 = 1;
+
+/// Room for a PNG's signature, header, chunk frames and end, bytes.
+const PNG_FRAME_BYTES: usize = 64;
+
+/// The PNG image data of `pixels` (RGB, 8 bit, `WIDTH` wide) before deflate: each row
+/// preceded by its filter type, 2 (`Up`), and stored as Filt(x) = Orig(x) - Orig(b) mod 256,
+/// b the byte above x (0 above the first row): W3C, *Portable Network Graphics (PNG)
+/// Specification*, Section 9, "Filtering".
+fn filtered_up(pixels: &[u8]) -> Vec<u8> {
+    const UP: u8 = 2;
+    let row = 3 * WIDTH as usize;
+    let mut out = Vec::with_capacity(pixels.len() + pixels.len() / row);
+    let mut above: &[u8] = &[];
+    for line in pixels.chunks(row) {
+        out.push(UP);
+        if above.is_empty() {
+            out.extend_from_slice(line);
+        } else {
+            out.extend(line.iter().zip(above).map(|(x, b)| x.wrapping_sub(*b)));
+        }
+        above = line;
+    }
+    out
 }
 
 /// Render `chart` as SVG text.
@@ -210,4 +243,34 @@ fn draw_caption<DB: DrawingBackend>(bands: &Bands<DB>) -> DrawResult {
             .map_err(err)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A decoder reads back the pixels that were encoded: rows alike and unlike (the `Up`
+    /// filter's differences wrap around 0 and 255), through the one deflate call.
+    #[test]
+    fn encoded_png_decodes_to_its_pixels() {
+        let pixels: Vec<u8> = (0..WIDTH * HEIGHT * 3)
+            .map(|i| {
+                let (row, col) = (i / (3 * WIDTH), i % (3 * WIDTH));
+                if row % 7 == 0 {
+                    (col * 31 + row) as u8
+                } else {
+                    255 - (col % 5) as u8
+                }
+            })
+            .collect();
+        let bytes = encode_png(&pixels).expect("encoded");
+        let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
+            .read_info()
+            .expect("a PNG");
+        let mut decoded = vec![0; reader.output_buffer_size().expect("a size")];
+        let frame = reader.next_frame(&mut decoded).expect("a frame");
+        assert_eq!((frame.width, frame.height), (WIDTH, HEIGHT));
+        assert_eq!(frame.color_type, png::ColorType::Rgb);
+        assert_eq!(&decoded[..frame.buffer_size()], &pixels[..]);
+    }
 }
