@@ -134,8 +134,32 @@ impl Cache {
     }
 }
 
-/// A backend whose text in the embedded font is drawn from the glyph cache.
-pub struct CachedText<B>(pub B);
+/// A backend whose text in the embedded font is measured, and on a bitmap drawn, from the
+/// glyph cache.
+pub struct CachedText<B> {
+    inner: B,
+    /// Whether text is drawn as pixels from the cache (a bitmap); else the wrapped backend
+    /// draws it (an SVG's text elements) and only the sizes come from the cache.
+    rasterise: bool,
+}
+
+impl<B> CachedText<B> {
+    /// A bitmap backend: text measured and drawn from the cache.
+    pub fn bitmap(inner: B) -> Self {
+        CachedText {
+            inner,
+            rasterise: true,
+        }
+    }
+
+    /// A backend that draws text its own way (SVG): only measured from the cache.
+    pub fn measuring(inner: B) -> Self {
+        CachedText {
+            inner,
+            rasterise: false,
+        }
+    }
+}
 
 /// Whether `style` is the embedded font, which the cache draws.
 fn is_embedded<S: BackendTextStyle>(style: &S) -> bool {
@@ -148,16 +172,16 @@ impl<B: DrawingBackend> DrawingBackend for CachedText<B> {
     type ErrorType = B::ErrorType;
 
     fn get_size(&self) -> (u32, u32) {
-        self.0.get_size()
+        self.inner.get_size()
     }
     fn ensure_prepared(&mut self) -> Drawn<B> {
-        self.0.ensure_prepared()
+        self.inner.ensure_prepared()
     }
     fn present(&mut self) -> Drawn<B> {
-        self.0.present()
+        self.inner.present()
     }
     fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> Drawn<B> {
-        self.0.draw_pixel(point, color)
+        self.inner.draw_pixel(point, color)
     }
     fn draw_line<S: BackendStyle>(
         &mut self,
@@ -165,7 +189,7 @@ impl<B: DrawingBackend> DrawingBackend for CachedText<B> {
         to: BackendCoord,
         style: &S,
     ) -> Drawn<B> {
-        self.0.draw_line(from, to, style)
+        self.inner.draw_line(from, to, style)
     }
     fn draw_rect<S: BackendStyle>(
         &mut self,
@@ -174,14 +198,14 @@ impl<B: DrawingBackend> DrawingBackend for CachedText<B> {
         style: &S,
         fill: bool,
     ) -> Drawn<B> {
-        self.0.draw_rect(upper_left, bottom_right, style, fill)
+        self.inner.draw_rect(upper_left, bottom_right, style, fill)
     }
     fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
         &mut self,
         path: I,
         style: &S,
     ) -> Drawn<B> {
-        self.0.draw_path(path, style)
+        self.inner.draw_path(path, style)
     }
     fn draw_circle<S: BackendStyle>(
         &mut self,
@@ -190,17 +214,17 @@ impl<B: DrawingBackend> DrawingBackend for CachedText<B> {
         style: &S,
         fill: bool,
     ) -> Drawn<B> {
-        self.0.draw_circle(center, radius, style, fill)
+        self.inner.draw_circle(center, radius, style, fill)
     }
     fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
         &mut self,
         vert: I,
         style: &S,
     ) -> Drawn<B> {
-        self.0.fill_polygon(vert, style)
+        self.inner.fill_polygon(vert, style)
     }
     fn blit_bitmap(&mut self, pos: BackendCoord, size: (u32, u32), src: &[u8]) -> Drawn<B> {
-        self.0.blit_bitmap(pos, size, src)
+        self.inner.blit_bitmap(pos, size, src)
     }
 
     fn estimate_text_size<S: BackendTextStyle>(
@@ -209,7 +233,7 @@ impl<B: DrawingBackend> DrawingBackend for CachedText<B> {
         style: &S,
     ) -> Result<(u32, u32), DrawingErrorKind<Self::ErrorType>> {
         let Some(font) = font().filter(|_| is_embedded(style)) else {
-            return self.0.estimate_text_size(text, style);
+            return self.inner.estimate_text_size(text, style);
         };
         let ((x0, y0), (x1, y1)) = CACHE.with_borrow_mut(|c| c.layout(font, text, style.size()));
         Ok(((x1 - x0) as u32, (y1 - y0) as u32))
@@ -226,8 +250,8 @@ impl<B: DrawingBackend> DrawingBackend for CachedText<B> {
         style: &S,
         pos: BackendCoord,
     ) -> Drawn<B> {
-        let Some(font) = font().filter(|_| is_embedded(style)) else {
-            return self.0.draw_text(text, style, pos);
+        let Some(font) = font().filter(|_| self.rasterise && is_embedded(style)) else {
+            return self.inner.draw_text(text, style, pos);
         };
         let color = style.color();
         if color.alpha == 0.0 {
@@ -268,7 +292,7 @@ impl<B: DrawingBackend> DrawingBackend for CachedText<B> {
                     trans.transform(x + column + dx - min_x, y + glyph.y_shift + dy - min_y);
                 let (x, y) = (pos.0 + x, pos.1 + y);
                 if x >= 0 && x < w as i32 && y >= 0 && y < h as i32 {
-                    self.0.draw_pixel((x, y), color.mix(f64::from(v)))?;
+                    self.inner.draw_pixel((x, y), color.mix(f64::from(v)))?;
                 }
             }
             x_shift += glyph.advance;
@@ -345,7 +369,7 @@ mod tests {
         {
             let bitmap = BitMapBackend::with_buffer(&mut buffer, SIZE);
             if cached {
-                draw_labels(&CachedText(bitmap).into_drawing_area());
+                draw_labels(&CachedText::bitmap(bitmap).into_drawing_area());
             } else {
                 draw_labels(&bitmap.into_drawing_area());
             }
@@ -370,7 +394,7 @@ mod tests {
         let mut buffer = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
         let bitmap = BitMapBackend::with_buffer(&mut buffer, SIZE);
         let mut one = [0u8; 3];
-        let cached = CachedText(BitMapBackend::with_buffer(&mut one, (1, 1)));
+        let cached = CachedText::bitmap(BitMapBackend::with_buffer(&mut one, (1, 1)));
         for (text, size) in [
             ("AV To 12.5 deg", 13.0),
             ("Mach \u{2212}0.25 \u{b0}", 17.5),

@@ -38,7 +38,7 @@ pub fn png(chart: &Chart) -> Result<Vec<u8>, String> {
     let mut pixels = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
     {
         let bitmap = BitMapBackend::with_buffer(&mut pixels, (WIDTH, HEIGHT));
-        let root = CachedText(bitmap).into_drawing_area();
+        let root = CachedText::bitmap(bitmap).into_drawing_area();
         draw(&root, chart)?;
         root.present().map_err(err)?;
     }
@@ -99,7 +99,8 @@ fn filtered_up(pixels: &[u8]) -> Vec<u8> {
 pub fn svg(chart: &Chart) -> Result<String, String> {
     let mut text = String::new();
     {
-        let root = SVGBackend::with_string(&mut text, (WIDTH, HEIGHT)).into_drawing_area();
+        let backend = SVGBackend::with_string(&mut text, (WIDTH, HEIGHT));
+        let root = CachedText::measuring(backend).into_drawing_area();
         draw(&root, chart)?;
         root.present().map_err(err)?;
     }
