@@ -33,16 +33,23 @@ fn err<E: std::fmt::Display>(e: E) -> String {
 }
 
 /// Render `chart` as PNG bytes (RGB, 8 bit), deflated at zlib level 1 with every row
-/// filtered `Up` (see `encode_png`).
+/// filtered `Up` (see `encode_png`). The pixel buffer is this thread's, kept from one plot to
+/// the next: the drawing starts by filling it white, so a new buffer would be zeroed (2 MB,
+/// as long as drawing a plot's lines) only to be overwritten.
 pub fn png(chart: &Chart) -> Result<Vec<u8>, String> {
-    let mut pixels = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
-    {
-        let bitmap = BitMapBackend::with_buffer(&mut pixels, (WIDTH, HEIGHT));
-        let root = CachedText::bitmap(bitmap).into_drawing_area();
-        draw(&root, chart)?;
-        root.present().map_err(err)?;
+    thread_local! {
+        static PIXELS: std::cell::RefCell<Vec<u8>> = const { std::cell::RefCell::new(Vec::new()) };
     }
-    encode_png(&pixels)
+    PIXELS.with_borrow_mut(|pixels| {
+        pixels.resize((WIDTH * HEIGHT * 3) as usize, 0);
+        {
+            let bitmap = BitMapBackend::with_buffer(pixels, (WIDTH, HEIGHT));
+            let root = CachedText::bitmap(bitmap).into_drawing_area();
+            draw(&root, chart)?;
+            root.present().map_err(err)?;
+        }
+        encode_png(pixels)
+    })
 }
 
 /// `pixels` (RGB, 8 bit, `WIDTH` x `HEIGHT`) as PNG bytes. The pixels are lossless whatever
@@ -57,7 +64,7 @@ pub fn png(chart: &Chart) -> Result<Vec<u8>, String> {
 /// (docs/performance.md, "PNG rows deflated in one call"). The png crate writes the header,
 /// the one `IDAT` chunk and the end. Same pixels, same settings, same bytes.
 fn encode_png(pixels: &[u8]) -> Result<Vec<u8>, String> {
-    let zlib = miniz_oxide::deflate::compress_to_vec_zlib(&filtered_up(pixels), PNG_ZLIB_LEVEL);
+    let zlib = zlib_deflated(&filtered_up(pixels))?;
     let mut out = Vec::with_capacity(zlib.len() + PNG_FRAME_BYTES);
     let mut encoder = png::Encoder::new(&mut out, WIDTH, HEIGHT);
     encoder.set_color(png::ColorType::Rgb);
@@ -70,6 +77,41 @@ fn encode_png(pixels: &[u8]) -> Result<Vec<u8>, String> {
 
 /// The zlib level of the plots' PNG data (1: fastest of zlib's levels).
 const PNG_ZLIB_LEVEL: u8 = 1;
+
+/// `data` as a zlib stream at [`PNG_ZLIB_LEVEL`] (miniz_oxide's `compress_to_vec_zlib`, whose
+/// output buffer starts at half the input, zeroed: 1 MB for a plot that deflates to about
+/// 100 kB; here it starts at 1/16 and doubles as needed).
+fn zlib_deflated(mut data: &[u8]) -> Result<Vec<u8>, String> {
+    use miniz_oxide::deflate::core::{
+        CompressorOxide, TDEFLFlush, TDEFLStatus, compress, create_comp_flags_from_zip_params,
+    };
+    const ZLIB_WRAPPER: i32 = 1;
+    let flags = create_comp_flags_from_zip_params(PNG_ZLIB_LEVEL.into(), ZLIB_WRAPPER, 0);
+    let mut compressor = CompressorOxide::new(flags);
+    let mut out = vec![0; (data.len() / 16).max(64)];
+    let mut written = 0;
+    loop {
+        let (status, read, wrote) = compress(
+            &mut compressor,
+            data,
+            &mut out[written..],
+            TDEFLFlush::Finish,
+        );
+        written += wrote;
+        match status {
+            TDEFLStatus::Done => {
+                out.truncate(written);
+                return Ok(out);
+            }
+            TDEFLStatus::Okay => {
+                data = &data[read.min(data.len())..];
+                let grown = 2 * out.len();
+                out.resize(grown, 0);
+            }
+            failed => return Err(format!("deflate failed ({failed:?})")),
+        }
+    }
+}
 
 /// Room for a PNG's signature, header, chunk frames and end, bytes.
 const PNG_FRAME_BYTES: usize = 64;
