@@ -100,6 +100,20 @@ pub fn naca1925_layer_speed_of_sound(z: f64, isothermal: bool) -> f64 {
     speed_of_sound(layer_temperature(z, isothermal))
 }
 
+/// [`naca1925_layer_speed_of_sound`] and its slope da/dz, m/s and 1/s: with a = sqrt(gamma R
+/// T) and T = T_0 - lapse z in the troposphere (constant in the isothermal layer),
+/// da/dz = -a lapse / (2 T) (0 in the isothermal layer).
+pub fn naca1925_layer_speed_of_sound_and_slope(z: f64, isothermal: bool) -> (f64, f64) {
+    let t = layer_temperature(z, isothermal);
+    let a = speed_of_sound(t);
+    let slope = if isothermal {
+        0.0
+    } else {
+        -a * LAPSE_K_M / (2.0 * t)
+    };
+    (a, slope)
+}
+
 /// The temperature of the troposphere's formula or of the isothermal layer at `z`, K.
 fn layer_temperature(z: f64, isothermal: bool) -> f64 {
     if isothermal {
@@ -112,4 +126,30 @@ fn layer_temperature(z: f64, isothermal: bool) -> f64 {
 /// a = sqrt(gamma R T), m/s.
 fn speed_of_sound(t: f64) -> f64 {
     (GAMMA * R_AIR * t).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The speed of sound's slope in each layer is the derivative of the speed of sound
+    /// there (a central difference of 1 m agrees to 1e-9 of it), and zero in the
+    /// isothermal layer.
+    #[test]
+    fn the_speed_of_sound_slope_is_its_derivative() {
+        for z in [0.0, 5_000.0, 10_000.0] {
+            let (a, slope) = naca1925_layer_speed_of_sound_and_slope(z, false);
+            assert_eq!(a, naca1925_layer_speed_of_sound(z, false));
+            let at = |z| naca1925_layer_speed_of_sound(z, false);
+            let difference = (at(z + 1.0) - at(z - 1.0)) / 2.0;
+            assert!(
+                (slope - difference).abs() <= 1e-9 * slope.abs(),
+                "{z} m: {slope} against {difference}"
+            );
+        }
+        assert_eq!(
+            naca1925_layer_speed_of_sound_and_slope(15_000.0, true).1,
+            0.0
+        );
+    }
 }

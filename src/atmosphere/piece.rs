@@ -18,7 +18,10 @@
 //! crosses it, which the event search then cuts at the crossing) it is the continuation.
 
 use super::AtmosphereModel;
-use super::naca1925::{Z_ISOTHERMAL_M, naca1925_layer, naca1925_layer_speed_of_sound};
+use super::naca1925::{
+    Z_ISOTHERMAL_M, naca1925_layer, naca1925_layer_speed_of_sound,
+    naca1925_layer_speed_of_sound_and_slope,
+};
 use super::us1976_lower::{self, WeightPiece};
 use super::{Ambient, us1976_tables};
 use std::sync::OnceLock;
@@ -153,6 +156,24 @@ impl Piece {
             }
             _ => self.model.ambient(altitude_m).speed_of_sound_m_s,
         }
+    }
+
+    /// [`Self::speed_of_sound`] and, where the piece's own formulas give it (a layer of
+    /// U.S. 1976 below 86 km or of NACA 1925, continued), its slope da/dz, 1/s: what the rate
+    /// of a watched Mach number reads. `None` for the model as it is (its slope is the
+    /// watch's difference then).
+    pub fn speed_of_sound_and_slope(&self, altitude_m: f64) -> (f64, Option<f64>) {
+        let near = self.continues_to(altitude_m);
+        let (a, slope) = match self.formulas {
+            Formulas::Us1976Lower { layer, .. } if near => {
+                us1976_lower::speed_of_sound_and_slope_on(altitude_m, layer)
+            }
+            Formulas::Naca1925 { isothermal } if near => {
+                naca1925_layer_speed_of_sound_and_slope(altitude_m, isothermal)
+            }
+            _ => return (self.speed_of_sound(altitude_m), None),
+        };
+        (a, Some(slope))
     }
 }
 

@@ -92,6 +92,16 @@ pub fn speed_of_sound_on(z: f64, layer: usize) -> f64 {
     speed_of_sound(layer_temperature(geopotential(z), layer))
 }
 
+/// [`speed_of_sound_on`] and its slope da/dz, m/s and 1/s: with a = sqrt(gamma R* T_M / M0)
+/// (eq. 50), T_M = T_b + L_b (H - H_b) (eq. 23) and H = r0 Z / (r0 + Z) (eq. 18),
+/// da/dZ = a / (2 T_M) L_b (r0 / (r0 + Z))^2.
+pub fn speed_of_sound_and_slope_on(z: f64, layer: usize) -> (f64, f64) {
+    let tm = layer_temperature(geopotential(z), layer);
+    let a = speed_of_sound(tm);
+    let dh_dz = (R0 / (R0 + z)).powi(2);
+    (a, a / (2.0 * tm) * LAYER_LAPSE[layer] * dh_dz)
+}
+
 /// T_M of layer `b` at geopotential altitude `h` (eq. 23), continued past its ends, K.
 fn layer_temperature(h: f64, b: usize) -> f64 {
     let (tb, _) = layer_bases()[b];
@@ -187,6 +197,27 @@ pub fn ambient_on(z: f64, layer: usize, weight: Option<WeightPiece>) -> Ambient 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The speed of sound's slope on each layer (continued 2 km below its base too) is the
+    /// derivative of the speed of sound there: a central difference of 1 m agrees to 1e-9
+    /// of the slope (2e-10 measured: the difference's own error).
+    #[test]
+    fn the_speed_of_sound_slope_is_its_derivative() {
+        for (layer, &base_h) in LAYER_BASE_H.iter().enumerate() {
+            let base = geometric(base_h);
+            for z in [-2_000.0, 0.0, 1_000.0, 5_000.0].map(|dz| base + dz) {
+                let (a, slope) = speed_of_sound_and_slope_on(z, layer);
+                assert_eq!(a, speed_of_sound_on(z, layer));
+                let h = 1.0;
+                let difference =
+                    (speed_of_sound_on(z + h, layer) - speed_of_sound_on(z - h, layer)) / (2.0 * h);
+                assert!(
+                    (slope - difference).abs() <= 1e-9 * slope.abs(),
+                    "layer {layer} at {z} m: {slope} against {difference}"
+                );
+            }
+        }
+    }
 
     /// Table 4 base values recomputed from eqs. (23), (33a), (33b).
     #[test]

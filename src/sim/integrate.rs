@@ -19,6 +19,12 @@ pub trait EventFunction {
     /// The value whose zero is the event.
     fn value(&self, t: f64, y: &StateVector) -> f64;
     fn direction(&self) -> Direction;
+    /// dg/dt at (`t`, `y`) along the derivative `f` there (the Newton steps of the location,
+    /// a leg's aim at a join, the excursion tests): by default the central difference of the
+    /// value along `f` ([`super::locate::difference_rate`]).
+    fn rate(&self, t: f64, y: &StateVector, f: &StateVector) -> f64 {
+        super::locate::difference_rate(self, (t, y, f))
+    }
     /// The time of the peak of an excursion past zero inside the accepted step `a` -> `b`
     /// whose ends both lie on one side ([`super::events::excursion`]): a crossing too, for
     /// a function the leg must not cross unseen (the ends of a leg's pieces of the

@@ -212,12 +212,16 @@ fn newton_step(
     (t, y, f): (f64, &StateVector, &StateVector),
     g: f64,
 ) -> Option<f64> {
-    Some(-g / rate_along(event, (t, y, f))).filter(|step| step.is_finite())
+    Some(-g / event.rate(t, y, f)).filter(|step| step.is_finite())
 }
 
 /// dg/dt at (`t`, `y`) along the derivative `f` there: the central difference
-/// (g(t + e, y + e f) - g(t - e, y - e f)) / 2e, e = 1e-4 s (`DIFFERENCE_STEP_S`).
-pub fn rate_along(event: &dyn EventFunction, (t, y, f): (f64, &StateVector, &StateVector)) -> f64 {
+/// (g(t + e, y + e f) - g(t - e, y - e f)) / 2e, e = 1e-4 s (`DIFFERENCE_STEP_S`), the rate
+/// of an event function that does not give its own ([`EventFunction::rate`]).
+pub fn difference_rate<E: EventFunction + ?Sized>(
+    event: &E,
+    (t, y, f): (f64, &StateVector, &StateVector),
+) -> f64 {
     let e = DIFFERENCE_STEP_S;
     (event.value(t + e, &(y + f * e)) - event.value(t - e, &(y - f * e))) / (2.0 * e)
 }

@@ -4,6 +4,7 @@
 use super::dynamics::{Dynamics, LENGTH_SCALE_M, StateVector};
 use super::events::{StepEnd, excursion, scalar_excursion};
 use super::integrate::EventFunction;
+use super::locate::difference_rate;
 use crate::atmosphere::Piece;
 use crate::guidance::{Flight, Switch, SwitchValue};
 use crate::scenario::{Direction, EndCondition, Phase, Watched, event_names};
@@ -46,8 +47,8 @@ enum Probe {
 /// evaluated once, not once per watch. The values are the models' own, bit for bit.
 #[derive(Default)]
 pub struct LegMemo<'a> {
-    sound_speeds: Recent<f64>,
-    incidences: Recent<(f64, StateVector)>,
+    sound_speeds: Recent<f64, (f64, Option<f64>)>,
+    incidences: Recent<(f64, StateVector), f64>,
     flight: Cell<Option<(f64, StateVector, Flight<'a>)>>,
 }
 
@@ -65,9 +66,10 @@ impl<'a> LegMemo<'a> {
         flight
     }
 
-    /// The speed of sound at `altitude_m` in `air`, m/s.
-    fn speed_of_sound(&self, air: &Piece, altitude_m: f64) -> f64 {
-        (self.sound_speeds).get(altitude_m, || air.speed_of_sound(altitude_m))
+    /// The speed of sound at `altitude_m` in `air`, m/s, and its slope da/dz where the
+    /// piece's formulas give it ([`Piece::speed_of_sound_and_slope`]), 1/s.
+    fn speed_of_sound(&self, air: &Piece, altitude_m: f64) -> (f64, Option<f64>) {
+        (self.sound_speeds).get(altitude_m, || air.speed_of_sound_and_slope(altitude_m))
     }
 
     /// The incidence `dynamics` commands at (`t`, `y`), rad.
@@ -77,8 +79,8 @@ impl<'a> LegMemo<'a> {
 }
 
 /// The values of a function at its last [`RECENT`] arguments.
-struct Recent<K> {
-    kept: Cell<[Option<(K, f64)>; RECENT]>,
+struct Recent<K, V> {
+    kept: Cell<[Option<(K, V)>; RECENT]>,
     /// The slot the next new argument takes.
     next: Cell<usize>,
 }
@@ -86,7 +88,7 @@ struct Recent<K> {
 /// How many arguments [`Recent`] keeps: a step's start and end and their probes.
 const RECENT: usize = 4;
 
-impl<K: Copy> Default for Recent<K> {
+impl<K: Copy, V: Copy> Default for Recent<K, V> {
     fn default() -> Self {
         Recent {
             kept: Cell::new([None; RECENT]),
@@ -95,9 +97,9 @@ impl<K: Copy> Default for Recent<K> {
     }
 }
 
-impl<K: Copy + PartialEq> Recent<K> {
+impl<K: Copy + PartialEq, V: Copy> Recent<K, V> {
     /// The value at `key`: a kept one, or `compute()`, then kept.
-    fn get(&self, key: K, compute: impl FnOnce() -> f64) -> f64 {
+    fn get(&self, key: K, compute: impl FnOnce() -> V) -> V {
         let mut kept = self.kept.get();
         if let Some((_, v)) = kept.iter().flatten().find(|(k, _)| *k == key) {
             return *v;
@@ -135,7 +137,8 @@ impl EventFunction for Watch<'_> {
                     Watched::VerticalVelocity => s.velocity_m_s * s.flight_path_angle_rad.sin(),
                     Watched::FlightPathAngleMagnitude => s.flight_path_angle_rad.abs(),
                     Watched::Mach => {
-                        let sound = (self.memo).speed_of_sound(&self.dynamics.air, s.altitude_m);
+                        let (sound, _) =
+                            (self.memo).speed_of_sound(&self.dynamics.air, s.altitude_m);
                         s.velocity_m_s.abs() / sound
                     }
                 };
@@ -148,11 +151,39 @@ impl EventFunction for Watch<'_> {
     fn direction(&self) -> Direction {
         self.direction
     }
+    /// A watched quantity's rate from the state's derivative: the altitude's, the speed's,
+    /// the flight-path angle's components, V' sin(theta) + V cos(theta) theta' for the
+    /// vertical velocity, and for the Mach number M = |V| / a(z)
+    /// M' = sign(V) V' / a - |V| (da/dz) z' / a^2 with the piece's own slope of the speed of
+    /// sound; the central difference along `f` for a guidance switch, the incidence, and a
+    /// Mach number in the model as it is (above 86 km).
+    fn rate(&self, t: f64, y: &StateVector, f: &StateVector) -> f64 {
+        let Probe::Quantity { watched, .. } = self.probe else {
+            return difference_rate(self, (t, y, f));
+        };
+        let scaling = &self.dynamics.scaling;
+        // The scaled state is linear in the physical one, so its rate converts as it does.
+        let (s, d) = (scaling.to_state(y), scaling.to_state(f));
+        let (v, theta) = (s.velocity_m_s, s.flight_path_angle_rad);
+        match watched {
+            Watched::Altitude => d.altitude_m,
+            Watched::Speed => v.signum() * d.velocity_m_s,
+            Watched::VerticalVelocity => {
+                d.velocity_m_s * theta.sin() + v * theta.cos() * d.flight_path_angle_rad
+            }
+            Watched::FlightPathAngleMagnitude => theta.signum() * d.flight_path_angle_rad,
+            Watched::Mach => match self.memo.speed_of_sound(&self.dynamics.air, s.altitude_m) {
+                (a, Some(slope)) => {
+                    v.signum() * d.velocity_m_s / a - v.abs() * slope * d.altitude_m / (a * a)
+                }
+                (_, None) => difference_rate(self, (t, y, f)),
+            },
+        }
+    }
     /// An end of the leg's piece of the atmosphere is watched for excursions on the step's
     /// interpolant of the altitude; an end of its piece of the Mach or incidence range, on
     /// the cubic Hermite interpolant of the Mach number or incidence from its values and
-    /// rates at the step's ends (the rate by a difference along the step's derivative there,
-    /// 1e-3 of the step on).
+    /// rates at the step's ends ([`EventFunction::rate`]).
     fn excursion(&self, a: StepEnd<'_>, b: StepEnd<'_>) -> Option<f64> {
         if !self.continued {
             return None;
@@ -164,11 +195,7 @@ impl EventFunction for Watch<'_> {
         {
             return excursion(a, b, ALTITUDE_COMPONENT, value / LENGTH_SCALE_M);
         }
-        let e = RATE_STEP * (b.0 - a.0);
-        let rate = |(t, y, f): StepEnd<'_>| {
-            let g = self.value(t, y);
-            (g, (self.value(t + e, &(y + f * e)) - g) / e)
-        };
+        let rate = |(t, y, f): StepEnd<'_>| (self.value(t, y), self.rate(t, y, f));
         scalar_excursion((a.0, b.0), rate(a), rate(b))
     }
     fn watches_excursions(&self) -> bool {
@@ -220,10 +247,6 @@ pub const BREAKPOINT_SETTLE_S: f64 = 1e-6;
 /// trial state, aimed half a window past the crossing on the step's interpolant, land past
 /// it.
 pub const MACH_JOIN_SETTLE_S: f64 = 1e-4;
-
-/// The difference step of a watched value's rate for [`Watch::excursion`], as a fraction of
-/// the step.
-const RATE_STEP: f64 = 1e-3;
 
 /// The altitude's index in the scaled state vector ([`StateVector`]).
 const ALTITUDE_COMPONENT: usize = 1;

@@ -5,7 +5,7 @@
 //! label it sums the glyphs' advances and kerning, looking each up in the font's tables. The
 //! five plots of a report draw the same few dozen characters at the same few sizes hundreds
 //! of times, so outlining and looking up took about half of a report's instructions
-//! (docs/performance.md, "PNG rows deflated in one call; glyphs rasterised once").
+//! (docs/performance.md, "Plots without the zeroed buffers and with glyphs drawn once").
 //! [`CachedText`] wraps a backend and draws the embedded font's text from a per-thread cache
 //! of each (character, size)'s glyph id, advance and coverage, and each pair's kerning. The
 //! arithmetic is plotters 0.3.7's own (`FontDataInternal::estimate_layout` and `draw` of its
@@ -316,42 +316,18 @@ mod tests {
     /// "To"), a space, and characters outside ASCII (the degree sign, a minus).
     fn draw_labels<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>) {
         area.fill(&WHITE).expect("fill");
-        let labels: [Label; 5] = [
-            (
-                "AV To 12.5 deg",
-                13.0,
-                (10, 20),
-                Pos::new(HPos::Left, VPos::Top),
-                FontTransform::None,
-            ),
-            (
-                "Mach \u{2212}0.25 \u{b0}",
-                17.5,
-                (160, 80),
-                Pos::new(HPos::Center, VPos::Center),
-                FontTransform::None,
-            ),
-            (
-                "altitude (km)",
-                15.0,
-                (30, 190),
-                Pos::new(HPos::Left, VPos::Bottom),
-                FontTransform::Rotate270,
-            ),
-            (
-                "right",
-                11.0,
-                (310, 150),
-                Pos::new(HPos::Right, VPos::Bottom),
-                FontTransform::None,
-            ),
-            (
-                "clipped at the edge",
-                20.0,
-                (250, 185),
-                Pos::new(HPos::Left, VPos::Top),
-                FontTransform::None,
-            ),
+        let label = |text, size, at, (h, v), transform| -> Label {
+            (text, size, at, Pos::new(h, v), transform)
+        };
+        let (top_left, centre) = ((HPos::Left, VPos::Top), (HPos::Center, VPos::Center));
+        let (bottom_left, bottom_right) = ((HPos::Left, VPos::Bottom), (HPos::Right, VPos::Bottom));
+        let (flat, up) = (FontTransform::None, FontTransform::Rotate270);
+        let labels = [
+            label("AV To 12.5 deg", 13.0, (10, 20), top_left, flat),
+            label("Mach \u{2212}0.25 \u{b0}", 17.5, (160, 80), centre, flat),
+            label("altitude (km)", 15.0, (30, 190), bottom_left, up),
+            label("right", 11.0, (310, 150), bottom_right, flat),
+            label("clipped at the edge", 20.0, (250, 185), top_left, flat),
         ];
         for (text, size, at, pos, transform) in labels {
             let style = TextStyle::from((FAMILY, size).into_font().transform(transform))

@@ -58,11 +58,12 @@ pub fn png(chart: &Chart) -> Result<Vec<u8>, String> {
 /// plot); level 1 with the `Up` filter (each row minus the row above: a plot's rows are
 /// mostly alike) is 3.5-5x faster for files about 40 % larger (docs/performance.md, "End to
 /// end: `wingrange run` with and without plots"). The rows are filtered here and deflated
-/// in one call ([`filtered_up`], `miniz_oxide`, the deflate the png crate itself uses): the
-/// png crate hands flate2 each row as two writes, and flate2 1.1.11's miniz backend zeroes
-/// its whole 32 kB output buffer on every write, which cost more than the deflate itself
-/// (docs/performance.md, "PNG rows deflated in one call"). The png crate writes the header,
-/// the one `IDAT` chunk and the end. Same pixels, same settings, same bytes.
+/// in one call ([`filtered_up`], [`zlib_deflated`]: miniz_oxide, the deflate the png crate
+/// itself uses): the png crate hands flate2 each row as two writes, and flate2 1.1.11's
+/// miniz backend zeroes its whole 32 kB output buffer on every write, which cost more than
+/// the deflate itself (docs/performance.md, "Plots without the zeroed buffers and with
+/// glyphs drawn once"). The png crate writes the header, the one `IDAT` chunk and the end.
+/// Same pixels and settings as the png crate's own encoding, the same bytes every run.
 fn encode_png(pixels: &[u8]) -> Result<Vec<u8>, String> {
     let zlib = zlib_deflated(&filtered_up(pixels))?;
     let mut out = Vec::with_capacity(zlib.len() + PNG_FRAME_BYTES);

@@ -21,7 +21,6 @@
 use crate::scenario::Direction;
 use crate::sim::events::{crosses, departs_from_root};
 use crate::sim::integrate::{EventFunction, StepPoint};
-use crate::sim::locate::rate_along;
 use crate::sim::watch::Watch;
 
 /// Where in the window past the foreseen crossing the leg's end is aimed, as a fraction of
@@ -63,13 +62,13 @@ pub(super) fn aimed_end(
         if departs_from_root(g) || !foreseeable(g, w.direction()) {
             return None;
         }
-        let rate = rate_along(w, (start.t, &start.y, &f));
+        let rate = w.rate(start.t, &start.y, &f);
         // The curvature's term moves the linear foresight by a few windows at most (below).
         let linear = -g / rate;
         if !(linear > 0.0 && linear <= horizon + CURVATURE_WINDOWS * window) {
             return None;
         }
-        let rate_before = rate_along(w, (before.t, &before.y, &f_before));
+        let rate_before = w.rate(before.t, &before.y, &f_before);
         let curvature = (rate - rate_before) / (start.t - before.t);
         let tau = first_root(g, rate, curvature).filter(|&tau| tau <= horizon)?;
         // The curvature's share of the foresight bounds the error of the terms left out.
