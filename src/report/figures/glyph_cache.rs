@@ -316,18 +316,22 @@ mod tests {
     /// "To"), a space, and characters outside ASCII (the degree sign, a minus).
     fn draw_labels<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>) {
         area.fill(&WHITE).expect("fill");
-        let label = |text, size, at, (h, v), transform| -> Label {
+        let label = |text, size, at, (h, v), rotated| -> Label {
+            let transform = if rotated {
+                FontTransform::Rotate270
+            } else {
+                FontTransform::None
+            };
             (text, size, at, Pos::new(h, v), transform)
         };
         let (top_left, centre) = ((HPos::Left, VPos::Top), (HPos::Center, VPos::Center));
         let (bottom_left, bottom_right) = ((HPos::Left, VPos::Bottom), (HPos::Right, VPos::Bottom));
-        let (flat, up) = (FontTransform::None, FontTransform::Rotate270);
         let labels = [
-            label("AV To 12.5 deg", 13.0, (10, 20), top_left, flat),
-            label("Mach \u{2212}0.25 \u{b0}", 17.5, (160, 80), centre, flat),
-            label("altitude (km)", 15.0, (30, 190), bottom_left, up),
-            label("right", 11.0, (310, 150), bottom_right, flat),
-            label("clipped at the edge", 20.0, (250, 185), top_left, flat),
+            label("AV To 12.5 deg", 13.0, (10, 20), top_left, false),
+            label("Mach \u{2212}0.25 \u{b0}", 17.5, (160, 80), centre, false),
+            label("altitude (km)", 15.0, (30, 190), bottom_left, true),
+            label("right", 11.0, (310, 150), bottom_right, false),
+            label("clipped at the edge", 20.0, (250, 185), top_left, false),
         ];
         for (text, size, at, pos, transform) in labels {
             let style = TextStyle::from((FAMILY, size).into_font().transform(transform))
