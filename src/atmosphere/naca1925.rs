@@ -95,13 +95,8 @@ pub fn naca1925_layer(z: f64, isothermal: bool) -> Ambient {
     }
 }
 
-/// The speed of sound of [`naca1925_layer`] at `z`, m/s, without the pressure.
-pub fn naca1925_layer_speed_of_sound(z: f64, isothermal: bool) -> f64 {
-    speed_of_sound(layer_temperature(z, isothermal))
-}
-
-/// [`naca1925_layer_speed_of_sound`] and its slope da/dz, m/s and 1/s: with a = sqrt(gamma R
-/// T) and T = T_0 - lapse z in the troposphere (constant in the isothermal layer),
+/// The speed of sound of [`naca1925_layer`] at `z`, m/s, without the pressure, and its
+/// slope da/dz, 1/s: with a = sqrt(gamma R T) and T = T_0 - lapse z in the troposphere (constant in the isothermal layer),
 /// da/dz = -a lapse / (2 T) (0 in the isothermal layer).
 pub fn naca1925_layer_speed_of_sound_and_slope(z: f64, isothermal: bool) -> (f64, f64) {
     let t = layer_temperature(z, isothermal);
@@ -132,15 +127,15 @@ fn speed_of_sound(t: f64) -> f64 {
 mod tests {
     use super::*;
 
-    /// The speed of sound's slope in each layer is the derivative of the speed of sound
-    /// there (a central difference of 1 m agrees to 1e-9 of it), and zero in the
+    /// The speed of sound in each layer is the full ambient state's, and its slope is its
+    /// derivative there (a central difference of 1 m agrees to 1e-9 of it), and zero in the
     /// isothermal layer.
     #[test]
     fn the_speed_of_sound_slope_is_its_derivative() {
         for z in [0.0, 5_000.0, 10_000.0] {
             let (a, slope) = naca1925_layer_speed_of_sound_and_slope(z, false);
-            assert_eq!(a, naca1925_layer_speed_of_sound(z, false));
-            let at = |z| naca1925_layer_speed_of_sound(z, false);
+            assert_eq!(a, naca1925_layer(z, false).speed_of_sound_m_s);
+            let at = |z| naca1925_layer_speed_of_sound_and_slope(z, false).0;
             let difference = (at(z + 1.0) - at(z - 1.0)) / 2.0;
             assert!(
                 (slope - difference).abs() <= 1e-9 * slope.abs(),

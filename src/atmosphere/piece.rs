@@ -18,10 +18,7 @@
 //! crosses it, which the event search then cuts at the crossing) it is the continuation.
 
 use super::AtmosphereModel;
-use super::naca1925::{
-    Z_ISOTHERMAL_M, naca1925_layer, naca1925_layer_speed_of_sound,
-    naca1925_layer_speed_of_sound_and_slope,
-};
+use super::naca1925::{Z_ISOTHERMAL_M, naca1925_layer, naca1925_layer_speed_of_sound_and_slope};
 use super::us1976_lower::{self, WeightPiece};
 use super::{Ambient, us1976_tables};
 use std::sync::OnceLock;
@@ -144,24 +141,15 @@ impl Piece {
     }
 
     /// The speed of sound of [`Self::ambient`], m/s, without the pressure and density
-    /// where the piece's formulas give it alone (what a watch of the Mach number reads).
+    /// where the piece's formulas give it alone ([`Self::speed_of_sound_and_slope`]).
     pub fn speed_of_sound(&self, altitude_m: f64) -> f64 {
-        let near = self.continues_to(altitude_m);
-        match self.formulas {
-            Formulas::Us1976Lower { layer, .. } if near => {
-                us1976_lower::speed_of_sound_on(altitude_m, layer)
-            }
-            Formulas::Naca1925 { isothermal } if near => {
-                naca1925_layer_speed_of_sound(altitude_m, isothermal)
-            }
-            _ => self.model.ambient(altitude_m).speed_of_sound_m_s,
-        }
+        self.speed_of_sound_and_slope(altitude_m).0
     }
 
-    /// [`Self::speed_of_sound`] and, where the piece's own formulas give it (a layer of
-    /// U.S. 1976 below 86 km or of NACA 1925, continued), its slope da/dz, 1/s: what the rate
-    /// of a watched Mach number reads. `None` for the model as it is (its slope is the
-    /// watch's difference then).
+    /// The speed of sound of [`Self::ambient`], m/s, and where the piece's own formulas give
+    /// it alone (a layer of U.S. 1976 below 86 km or of NACA 1925, continued), without the
+    /// pressure and density and with its slope da/dz, 1/s: what a watched Mach number and its
+    /// rate read. `None` for the model as it is (its slope is the watch's difference then).
     pub fn speed_of_sound_and_slope(&self, altitude_m: f64) -> (f64, Option<f64>) {
         let near = self.continues_to(altitude_m);
         let (a, slope) = match self.formulas {
@@ -171,7 +159,7 @@ impl Piece {
             Formulas::Naca1925 { isothermal } if near => {
                 naca1925_layer_speed_of_sound_and_slope(altitude_m, isothermal)
             }
-            _ => return (self.speed_of_sound(altitude_m), None),
+            _ => return (self.model.ambient(altitude_m).speed_of_sound_m_s, None),
         };
         (a, Some(slope))
     }

@@ -87,14 +87,9 @@ fn layer_temperature_and_pressure(h: f64, b: usize) -> (f64, f64) {
 
 /// The speed of sound of [`ambient_on`] at `z` on Table 4's `layer`, m/s, without its
 /// pressure (the speed of sound reads only T_M, eq. 50: what a watch of the Mach number
-/// needs, without the pressure's power law).
-pub fn speed_of_sound_on(z: f64, layer: usize) -> f64 {
-    speed_of_sound(layer_temperature(geopotential(z), layer))
-}
-
-/// [`speed_of_sound_on`] and its slope da/dz, m/s and 1/s: with a = sqrt(gamma R* T_M / M0)
-/// (eq. 50), T_M = T_b + L_b (H - H_b) (eq. 23) and H = r0 Z / (r0 + Z) (eq. 18),
-/// da/dZ = a / (2 T_M) L_b (r0 / (r0 + Z))^2.
+/// needs, without the pressure's power law), and its slope da/dz, 1/s: with
+/// a = sqrt(gamma R* T_M / M0) (eq. 50), T_M = T_b + L_b (H - H_b) (eq. 23) and
+/// H = r0 Z / (r0 + Z) (eq. 18), da/dZ = a / (2 T_M) L_b (r0 / (r0 + Z))^2.
 pub fn speed_of_sound_and_slope_on(z: f64, layer: usize) -> (f64, f64) {
     let tm = layer_temperature(geopotential(z), layer);
     let a = speed_of_sound(tm);
@@ -198,8 +193,8 @@ pub fn ambient_on(z: f64, layer: usize, weight: Option<WeightPiece>) -> Ambient 
 mod tests {
     use super::*;
 
-    /// The speed of sound's slope on each layer (continued 2 km below its base too) is the
-    /// derivative of the speed of sound there: a central difference of 1 m agrees to 1e-9
+    /// The speed of sound on each layer (continued 2 km below its base too) is the full
+    /// ambient state's, and its slope is its derivative there: a central difference of 1 m agrees to 1e-9
     /// of the slope (2e-10 measured: the difference's own error).
     #[test]
     fn the_speed_of_sound_slope_is_its_derivative() {
@@ -207,10 +202,9 @@ mod tests {
             let base = geometric(base_h);
             for z in [-2_000.0, 0.0, 1_000.0, 5_000.0].map(|dz| base + dz) {
                 let (a, slope) = speed_of_sound_and_slope_on(z, layer);
-                assert_eq!(a, speed_of_sound_on(z, layer));
-                let h = 1.0;
-                let difference =
-                    (speed_of_sound_on(z + h, layer) - speed_of_sound_on(z - h, layer)) / (2.0 * h);
+                assert_eq!(a, ambient_on(z, layer, None).speed_of_sound_m_s);
+                let at = |z| speed_of_sound_and_slope_on(z, layer).0;
+                let difference = (at(z + 1.0) - at(z - 1.0)) / 2.0;
                 assert!(
                     (slope - difference).abs() <= 1e-9 * slope.abs(),
                     "layer {layer} at {z} m: {slope} against {difference}"

@@ -258,46 +258,44 @@ impl<B: DrawingBackend> DrawingBackend for CachedText<B> {
             return Ok(());
         }
         let size = style.size();
-        let ((min_x, min_y), (max_x, max_y)) =
-            CACHE.with_borrow_mut(|c| c.layout(font, text, size));
-        let (width, height) = (max_x - min_x, max_y - min_y);
-        let dx = match style.anchor().h_pos {
-            HPos::Left => 0,
-            HPos::Right => -width,
-            HPos::Center => -width / 2,
-        };
-        let dy = match style.anchor().v_pos {
-            VPos::Top => 0,
-            VPos::Center => -height / 2,
-            VPos::Bottom => -height,
-        };
+        let anchor = style.anchor();
         let trans = style.transform();
         let (w, h) = self.get_size();
         let scaled = font.as_scaled(size as f32);
-        let mut x_shift = 0f32;
-        let mut prev: Option<GlyphId> = None;
-        for c in text.chars() {
-            let (glyph, kern) = CACHE.with_borrow_mut(|cache| {
+        CACHE.with_borrow_mut(|cache| {
+            let ((min_x, min_y), (max_x, max_y)) = cache.layout(font, text, size);
+            let (width, height) = (max_x - min_x, max_y - min_y);
+            let dx = match anchor.h_pos {
+                HPos::Left => 0,
+                HPos::Right => -width,
+                HPos::Center => -width / 2,
+            };
+            let dy = match anchor.v_pos {
+                VPos::Top => 0,
+                VPos::Center => -height / 2,
+                VPos::Bottom => -height,
+            };
+            let mut x_shift = 0f32;
+            let mut prev: Option<GlyphId> = None;
+            for c in text.chars() {
                 let glyph = cache.glyph(&scaled, c, size);
-                let kern = prev.map(|p| cache.kern(&scaled, (p, glyph.id), size));
-                (glyph, kern)
-            });
-            if let Some(k) = kern {
-                x_shift += k;
-            }
-            prev = Some(glyph.id);
-            let column = x_shift as i32;
-            for &(x, y, v) in &glyph.coverage {
-                let (x, y) =
-                    trans.transform(x + column + dx - min_x, y + glyph.y_shift + dy - min_y);
-                let (x, y) = (pos.0 + x, pos.1 + y);
-                if x >= 0 && x < w as i32 && y >= 0 && y < h as i32 {
-                    self.inner.draw_pixel((x, y), color.mix(f64::from(v)))?;
+                if let Some(p) = prev {
+                    x_shift += cache.kern(&scaled, (p, glyph.id), size);
                 }
+                prev = Some(glyph.id);
+                let column = x_shift as i32;
+                for &(x, y, v) in &glyph.coverage {
+                    let (x, y) =
+                        trans.transform(x + column + dx - min_x, y + glyph.y_shift + dy - min_y);
+                    let (x, y) = (pos.0 + x, pos.1 + y);
+                    if x >= 0 && x < w as i32 && y >= 0 && y < h as i32 {
+                        self.inner.draw_pixel((x, y), color.mix(f64::from(v)))?;
+                    }
+                }
+                x_shift += glyph.advance;
             }
-            x_shift += glyph.advance;
-        }
-        Ok(())
+            Ok(())
+        })
     }
 }
 

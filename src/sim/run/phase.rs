@@ -152,9 +152,9 @@ impl Runner<'_> {
             y: flight.y,
             f: flight.rate,
         };
-        let aim = Some(&start)
-            .filter(|_| flight.at_join)
-            .and_then(|s| aimed_end(&watch, s, flight.last_start.as_ref(), flight.step_hint))
+        let aim = (flight.at_join)
+            .then(|| aimed_end(&watch, &start, flight.last_start.as_ref(), flight.step_hint))
+            .flatten()
             .filter(|&aim| aim < t_stop);
         flight.last_start = Some(start);
         let leg_stop = aim.unwrap_or(t_stop);
